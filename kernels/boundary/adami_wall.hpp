@@ -1,0 +1,20 @@
+// Dummy-particle walls after Adami, Hu & Adams (2012), J. Comput. Phys. 231, eqs. 22-27:
+// each wall particle w takes from the fluid f around it (Shepard weights W_wf)
+//   p_w  = [sum_f p_f W_wf + (g - a_w) . sum_f rho_f (x_w - x_f) W_wf] / sum_f W_wf,
+//   rho_w = Tait inverse of p_w,
+//   v~_w = sum_f v_f W_wf / sum_f W_wf;  viscous velocity 2 v_w - v~_w (no-slip) or v~_w (free-slip).
+// p_w is clamped at zero so walls never pull fluid (no tensile wall pressure).
+#pragma once
+#include "core/materials.hpp"
+#include "core/particles.hpp"
+#include "neighbour/cell_grid.hpp"
+#include "sph/sph_params.hpp"
+
+namespace geosph {
+
+template <int D>
+void extrapolate_wall_state(const Particles<D>& P, const CellGrid<D>& grid,
+                            const FluidTable& fluids, const WallTable& walls,
+                            const SphParams<D>& prm);
+
+}  // namespace geosph

@@ -1,0 +1,66 @@
+// Smoothing kernels W(r, h) with support radius 2h, in 2D and 3D.
+//  - cubic spline (Monaghan & Lattanzio 1985; seed 000's "weight function"),
+//    sigma = 10/(7 pi h^2) in 2D, 1/(pi h^3) in 3D;
+//  - Wendland C2 (Wendland 1995; seed 003), W = sigma (1 - q/2)^4 (2q + 1), q = r/h in [0, 2],
+//    sigma = 7/(4 pi h^2) in 2D, 21/(16 pi h^3) in 3D.
+// The choice is data (a uniform branch inside the pair loop), not a template copy of every kernel.
+#pragma once
+#include "core/compat.hpp"
+#include "core/real.hpp"
+
+namespace geosph {
+
+enum class KernelType : int { CubicSpline = 0, WendlandC2 = 1 };
+
+template <int D>
+struct SmoothingKernel {
+  KernelType type = KernelType::WendlandC2;
+  Real h = 1, inv_h = 1, sigma = 1;  // sigma already divided by h^D
+
+  static SmoothingKernel make(KernelType t, Real h_) {
+    SmoothingKernel k;
+    k.type = t;
+    k.h = h_;
+    k.inv_h = Real(1) / h_;
+    const double pi = math::pi;
+    double s;
+    if (t == KernelType::CubicSpline) s = (D == 2) ? 10.0 / (7.0 * pi) : 1.0 / pi;
+    else s = (D == 2) ? 7.0 / (4.0 * pi) : 21.0 / (16.0 * pi);
+    double hd = 1;
+    for (int a = 0; a < D; ++a) hd *= h_;
+    k.sigma = Real(s / hd);
+    return k;
+  }
+
+  KOKKOS_INLINE_FUNCTION Real support() const { return Real(2) * h; }
+
+  KOKKOS_INLINE_FUNCTION Real W(Real r) const {
+    const Real q = r * inv_h;
+    if (q >= Real(2)) return 0;
+    if (type == KernelType::CubicSpline) {
+      if (q < Real(1)) return sigma * (Real(1) - Real(1.5) * q * q + Real(0.75) * q * q * q);
+      const Real t = Real(2) - q;
+      return sigma * Real(0.25) * t * t * t;
+    }
+    const Real t = Real(1) - Real(0.5) * q;
+    const Real t2 = t * t;
+    return sigma * t2 * t2 * (Real(2) * q + Real(1));
+  }
+
+  // dW/dr divided by r, so that grad_i W_ij = (x_i - x_j) * dWdr_over_r(r); finite at r -> 0.
+  KOKKOS_INLINE_FUNCTION Real dWdr_over_r(Real r) const {
+    const Real q = r * inv_h;
+    if (q >= Real(2)) return 0;
+    const Real s = sigma * inv_h * inv_h;
+    if (type == KernelType::CubicSpline) {
+      if (q < Real(1)) return s * (Real(-3) + Real(2.25) * q);
+      const Real t = Real(2) - q;
+      return q > Real(0) ? s * Real(-0.75) * t * t / q : Real(0);
+    }
+    // d/dq [(1 - q/2)^4 (2q + 1)] = -5 q (1 - q/2)^3
+    const Real t = Real(1) - Real(0.5) * q;
+    return s * Real(-5) * t * t * t;
+  }
+};
+
+}  // namespace geosph

@@ -1,0 +1,66 @@
+#include "diagnostics/probes.hpp"
+
+#include <limits>
+
+namespace geosph {
+
+template <int D>
+void probe_pressure(const Particles<D>& P, const CellGrid<D>& grid, const SmoothingKernel<D>& W,
+                    const VectorView<D>& points, const ScalarView& out) {
+  const int n = int(points.extent(0));
+  if (n == 0) return;
+  const Particles<D> Pc = P;
+  const CellGrid<D> g = grid;
+  Kokkos::parallel_for(
+      "geosph::diagnostics::probe_pressure", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int k) {
+        const Vec<D> xk = load<D>(points, k);
+        Real num = 0, den = 0;
+        g.for_each_neighbour(Pc.x, xk, -1, [&](int j, const Vec<D>&, Real r) {
+          if (Pc.kind(j) != int(Kind::Fluid)) return;
+          const Real wv = W.W(r) * Pc.m(j) / Pc.rho(j);
+          num += Pc.p(j) * wv;
+          den += wv;
+        });
+        out(k) = den > Real(0) ? num / den : Real(0);
+      });
+}
+
+template <int D>
+Real fluid_max_coordinate(const Particles<D>& P, int axis) {
+  Real best = -std::numeric_limits<Real>::infinity();
+  if (P.fluid_end() <= P.fluid_begin()) return best;
+  auto x = P.x;
+  Kokkos::parallel_reduce(
+      "geosph::diagnostics::fluid_max", Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()),
+      KOKKOS_LAMBDA(int i, Real& m) {
+        if (x(i, axis) > m) m = x(i, axis);
+      },
+      Kokkos::Max<Real>(best));
+  return best;
+}
+
+template <int D>
+Real surface_elevation(const Particles<D>& P, Real at, Real half_width, Real top_offset) {
+  Real best = -std::numeric_limits<Real>::infinity();
+  if (P.fluid_end() <= P.fluid_begin()) return best;
+  auto x = P.x;
+  Kokkos::parallel_reduce(
+      "geosph::diagnostics::surface", Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()),
+      KOKKOS_LAMBDA(int i, Real& m) {
+        const Real dx = x(i, 0) - at;
+        if (dx < half_width && -dx < half_width && x(i, D - 1) > m) m = x(i, D - 1);
+      },
+      Kokkos::Max<Real>(best));
+  return best + top_offset;
+}
+
+template void probe_pressure<2>(const Particles<2>&, const CellGrid<2>&, const SmoothingKernel<2>&,
+                                const VectorView<2>&, const ScalarView&);
+template void probe_pressure<3>(const Particles<3>&, const CellGrid<3>&, const SmoothingKernel<3>&,
+                                const VectorView<3>&, const ScalarView&);
+template Real fluid_max_coordinate<2>(const Particles<2>&, int);
+template Real fluid_max_coordinate<3>(const Particles<3>&, int);
+template Real surface_elevation<2>(const Particles<2>&, Real, Real, Real);
+template Real surface_elevation<3>(const Particles<3>&, Real, Real, Real);
+
+}  // namespace geosph

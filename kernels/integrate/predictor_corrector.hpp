@@ -1,0 +1,24 @@
+// Midpoint predictor-corrector, one force evaluation per step (as PySPH's EPEC integrator):
+//   predict:  v* = v + dt/2 a,   x* = x + dt/2 v,   rho* = rho + dt/2 drho    (p from the EOS)
+//   evaluate: a, drho at (x*, v*, rho*), every field at the same time level
+//   correct:  x' = x + dt v*,    v' = v + dt a,     rho' = rho + dt drho
+// The predictor uses the rates of the previous midpoint, so local errors are O(dt^3): second
+// order. The start-of-step state is kept in x0, v0, rho0. Fluid particles only.
+#pragma once
+#include "core/materials.hpp"
+#include "core/particles.hpp"
+#include "neighbour/cell_grid.hpp"
+
+namespace geosph {
+
+template <int D>
+void predict(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids, Real dt);
+
+template <int D>
+void correct(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids, Real dt);
+
+// Pressure of every fluid particle from its density.
+template <int D>
+void update_fluid_pressure(const Particles<D>& P, const FluidTable& fluids);
+
+}  // namespace geosph

@@ -1,0 +1,63 @@
+// Cell list construction: count -> exclusive scan -> place -> sort inside each bin by index.
+// Atomics only decide slots; the final per-bin sort makes the order independent of threads.
+#include "neighbour/cell_grid.hpp"
+
+namespace geosph {
+
+void counting_sort(const IntView& keys, int n, int nbins, const IntView& offsets,
+                   const IntView& order, const IntView& counts) {
+  Kokkos::deep_copy(Kokkos::subview(counts, Kokkos::make_pair(0, nbins)), 0);
+  Kokkos::parallel_for(
+      "geosph::neighbour::count", Kokkos::RangePolicy<>(0, n),
+      KOKKOS_LAMBDA(int i) { Kokkos::atomic_increment(&counts(keys(i))); });
+  Kokkos::parallel_scan(
+      "geosph::neighbour::scan", Kokkos::RangePolicy<>(0, nbins),
+      KOKKOS_LAMBDA(int b, int& running, bool final) {
+        if (final) offsets(b) = running;
+        running += counts(b);
+        if (final && b == nbins - 1) offsets(nbins) = running;
+      });
+  Kokkos::deep_copy(Kokkos::subview(counts, Kokkos::make_pair(0, nbins)), 0);
+  Kokkos::parallel_for(
+      "geosph::neighbour::place", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int i) {
+        const int b = keys(i);
+        const int slot = Kokkos::atomic_fetch_add(&counts(b), 1);
+        order(offsets(b) + slot) = i;
+      });
+  Kokkos::parallel_for(
+      "geosph::neighbour::sort_bins", Kokkos::RangePolicy<>(0, nbins), KOKKOS_LAMBDA(int b) {
+        const int begin = offsets(b), end = offsets(b + 1);
+        for (int s = begin + 1; s < end; ++s) {  // insertion sort: bins hold a few particles
+          const int v = order(s);
+          int t = s - 1;
+          while (t >= begin && order(t) > v) {
+            order(t + 1) = order(t);
+            --t;
+          }
+          order(t + 1) = v;
+        }
+      });
+}
+
+template <int D>
+void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n) {
+  if (int(grid.cell_of.extent(0)) < n) {
+    grid.cell_of = IntView("geosph::cell_of", n);
+    grid.sorted = IntView("geosph::sorted", n);
+  }
+  if (int(grid.cell_start.extent(0)) != grid.ncells + 1) {
+    grid.cell_start = IntView("geosph::cell_start", grid.ncells + 1);
+    grid.counts = IntView("geosph::cell_counts", grid.ncells);
+  }
+  const CellGrid<D> g = grid;
+  auto cell_of = grid.cell_of;
+  Kokkos::parallel_for(
+      "geosph::neighbour::cell_of", Kokkos::RangePolicy<>(0, n),
+      KOKKOS_LAMBDA(int i) { cell_of(i) = g.linear_cell(load<D>(x, i)); });
+  counting_sort(cell_of, n, grid.ncells, grid.cell_start, grid.sorted, grid.counts);
+}
+
+template void build_cell_list<2>(CellGrid<2>&, const VectorView<2>&, int);
+template void build_cell_list<3>(CellGrid<3>&, const VectorView<3>&, int);
+
+}  // namespace geosph

@@ -1,0 +1,22 @@
+// Monaghan (1992) artificial viscosity, seed 000:
+//   Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij  if v_ij . r_ij < 0, else 0,
+//   mu_ij = h v_ij . r_ij / (r_ij^2 + eta^2),  c_ij, rho_ij the pair means;
+//   dv_i/dt += -sum_j m_j Pi_ij grad_i W_ij.
+#pragma once
+#include "core/vec.hpp"
+#include "sph/sph_params.hpp"
+
+namespace geosph {
+
+template <int D>
+KOKKOS_INLINE_FUNCTION Vec<D> viscous_acceleration(const SphParams<D>& prm, Real m_j, Real c_ij,
+                                                   Real rho_ij, const Vec<D>& v_ij,
+                                                   const Vec<D>& r_ij, Real r, const Vec<D>& gradW) {
+  const Real vr = dot(v_ij, r_ij);
+  if (vr >= Real(0)) return Vec<D>::zero();
+  const Real mu = prm.kernel.h * vr / (r * r + prm.eta2);
+  const Real Pi = (-prm.alpha * c_ij * mu + prm.beta * mu * mu) / rho_ij;
+  return (-m_j * Pi) * gradW;
+}
+
+}  // namespace geosph

@@ -1,0 +1,61 @@
+#include "sph/fluid_rates.hpp"
+
+#include "sph/artificial_viscosity.hpp"
+#include "sph/continuity.hpp"
+#include "sph/density_diffusion.hpp"
+#include "sph/pressure_force.hpp"
+
+namespace geosph {
+
+template <int D>
+struct FluidRates {
+  Particles<D> P;
+  CellGrid<D> grid;
+  FluidTable fluids;
+  SphParams<D> prm;
+
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    const Vec<D> x_i = load<D>(P.x, i);
+    const Vec<D> v_i = load<D>(P.v, i);
+    const Real rho_i = P.rho(i), p_i = P.p(i);
+    const FluidMaterial f_i = fluids(P.mat(i));
+    Real drho = 0;
+    Vec<D> acc = prm.gravity;
+    grid.for_each_neighbour(P.x, x_i, i, [&](int j, const Vec<D>& r_ij, Real r) {
+      const Real F = prm.kernel.dWdr_over_r(r);
+      const Vec<D> gradW = F * r_ij;
+      const Real m_j = P.m(j), rho_j = P.rho(j);
+      const bool wall = P.kind(j) == int(Kind::Wall);
+      // continuity uses the wall's own velocity, viscosity the Adami-extrapolated one
+      drho += continuity_term(m_j, v_i - load<D>(P.v, j), gradW);
+      Real c_j = f_i.c0;
+      if (!wall) {
+        c_j = fluids(P.mat(j)).c0;
+        if (prm.diffusion != DensityDiffusion::None)
+          drho += density_diffusion_term(prm, f_i, rho_i, rho_j, m_j, r_ij, F);
+      }
+      acc += pressure_acceleration(m_j, p_i, P.p(j), rho_i, rho_j, gradW);
+      const Vec<D> v_ij = v_i - (wall ? load<D>(P.vg, j) : load<D>(P.v, j));
+      acc += viscous_acceleration(prm, m_j, Real(0.5) * (f_i.c0 + c_j), Real(0.5) * (rho_i + rho_j),
+                                  v_ij, r_ij, r, gradW);
+    });
+    P.drho(i) = drho;
+    store<D>(P.a, i, acc);
+  }
+};
+
+template <int D>
+void compute_fluid_rates(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids,
+                         const SphParams<D>& prm) {
+  if (P.fluid_end() <= P.fluid_begin()) return;
+  Kokkos::parallel_for("geosph::sph::fluid_rates",
+                       Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()),
+                       FluidRates<D>{P, grid, fluids, prm});
+}
+
+template void compute_fluid_rates<2>(const Particles<2>&, const CellGrid<2>&, const FluidTable&,
+                                     const SphParams<2>&);
+template void compute_fluid_rates<3>(const Particles<3>&, const CellGrid<3>&, const FluidTable&,
+                                     const SphParams<3>&);
+
+}  // namespace geosph

@@ -1,0 +1,25 @@
+// Parameters shared by the WCSPH pair laws, built on the host from the case.
+#pragma once
+#include <type_traits>
+
+#include "core/smoothing_kernel.hpp"
+#include "core/vec.hpp"
+
+namespace geosph {
+
+enum class DensityDiffusion : int { None = 0, Molteni = 1, Fourtakas = 2 };
+
+template <int D>
+struct SphParams {
+  SmoothingKernel<D> kernel;
+  Vec<D> gravity;
+  Real alpha = 0;  // Monaghan artificial viscosity, linear term
+  Real beta = 0;   // Monaghan artificial viscosity, quadratic term
+  Real eta2 = 0;   // 0.01 h^2, keeps mu_ij finite as r -> 0
+  DensityDiffusion diffusion = DensityDiffusion::None;
+  Real delta = 0;  // delta-SPH coefficient
+};
+
+static_assert(std::is_trivially_copyable<SphParams<2>>::value, "device struct must be POD");
+
+}  // namespace geosph

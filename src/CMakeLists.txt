@@ -1,0 +1,15 @@
+# Host side: case parsing, geometry, the stepper, I/O. The CLI is a thin layer on geosph_core.
+add_library(geosph_core STATIC
+  case/expression.cpp
+  case/section.cpp
+  case/case.cpp
+  geometry/fill.cpp
+  io/text_files.cpp
+  io/snapshot.cpp
+  sim/simulation.cpp
+  sim/run.cpp)
+target_include_directories(geosph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(geosph_core PUBLIC geosph_kernels tomlplusplus::tomlplusplus ${HDF5_C_LIBRARIES})
+
+add_executable(geosph cli/main.cpp)
+target_link_libraries(geosph PRIVATE geosph_core)

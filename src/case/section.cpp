@@ -1,0 +1,216 @@
+#include "case/section.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "case/expression.hpp"
+#include "util/error.hpp"
+
+namespace geosph {
+
+Section::Section(const toml::table* table, std::string path, CaseContext* ctx, toml::table* out)
+    : table_(table), path_(std::move(path)), ctx_(ctx), out_(out) {}
+
+bool Section::has(const std::string& key) const { return table_ && table_->get(key); }
+
+const toml::node* Section::get(const std::string& key) {
+  valid_.insert(key);
+  return table_ ? table_->get(key) : nullptr;
+}
+
+std::string Section::where(const std::string& key) const {
+  const std::string k = full(key);
+  if (ctx_->from_cli.count(k)) return "--set " + k;
+  const toml::node* n = table_ ? table_->get(key) : nullptr;
+  std::ostringstream s;
+  s << ctx_->file;
+  if (n && n->source().begin.line > 0) s << ":" << n->source().begin.line;
+  else if (table_ && table_->source().begin.line > 0) s << ":" << table_->source().begin.line;
+  s << ": key '" << k << "'";
+  return s.str();
+}
+
+void Section::fail(const std::string& key, const std::string& why) const {
+  throw InputError(where(key) + " " + why);
+}
+
+void Section::fail_section(const std::string& why) const {
+  throw InputError(ctx_->file + ": [" + (path_.empty() ? std::string("top level") : path_) + "] " + why);
+}
+
+Section Section::table(const std::string& key) {
+  const toml::node* n = get(key);
+  if (n && !n->is_table()) fail(key, "must be a table");
+  if (!out_->get(key)) out_->insert(key, toml::table{});
+  return Section(n ? n->as_table() : nullptr, full(key), ctx_, out_->get(key)->as_table());
+}
+
+std::vector<std::string> Section::subtable_names() {
+  std::vector<std::string> names;
+  if (!table_) return names;
+  for (const auto& kv : *table_)
+    if (kv.second.is_table()) {
+      names.emplace_back(kv.first.str());
+      valid_.insert(names.back());
+    }
+  return names;
+}
+
+std::vector<std::string> Section::scalar_names() {
+  std::vector<std::string> names;
+  if (!table_) return names;
+  for (const auto& kv : *table_)
+    if (kv.second.is_number() || kv.second.is_string()) {
+      names.emplace_back(kv.first.str());
+      valid_.insert(names.back());
+    }
+  return names;
+}
+
+std::string Section::peek_text(const std::string& sub, const std::string& key) const {
+  const toml::node* s = table_ ? table_->get(sub) : nullptr;
+  const toml::node* n = (s && s->is_table()) ? s->as_table()->get(key) : nullptr;
+  return (n && n->is_string()) ? std::string(*n->value<std::string>()) : std::string();
+}
+
+double Section::to_number(const std::string& key, const toml::node& n) const {
+  double v = 0;
+  if (n.is_integer()) v = double(*n.value<int64_t>());
+  else if (n.is_floating_point()) v = *n.value<double>();
+  else if (n.is_string()) {
+    try {
+      v = evaluate_expression(std::string(*n.value<std::string>()), ctx_->vars);
+    } catch (const InputError& e) {
+      fail(key, e.what());
+    }
+  } else fail(key, "must be a number or an expression in quotes");
+  if (!std::isfinite(v)) fail(key, "is not finite");
+  return v;
+}
+
+double Section::number(const std::string& key) {
+  const toml::node* n = get(key);
+  if (!n) fail(key, "is missing (required)");
+  const double v = to_number(key, *n);
+  out_->insert_or_assign(key, v);
+  return v;
+}
+
+double Section::number(const std::string& key, double fallback) {
+  return has(key) ? number(key) : (get(key), out_->insert_or_assign(key, fallback), fallback);
+}
+
+int Section::integer(const std::string& key, int fallback) {
+  const toml::node* n = get(key);
+  int v = fallback;
+  if (n) {
+    if (!n->is_integer()) fail(key, "must be a whole number");
+    v = int(*n->value<int64_t>());
+  }
+  out_->insert_or_assign(key, v);
+  return v;
+}
+
+bool Section::boolean(const std::string& key, bool fallback) {
+  const toml::node* n = get(key);
+  bool v = fallback;
+  if (n) {
+    if (!n->is_boolean()) fail(key, "must be true or false");
+    v = *n->value<bool>();
+  }
+  out_->insert_or_assign(key, v);
+  return v;
+}
+
+std::string Section::text(const std::string& key) {
+  const toml::node* n = get(key);
+  if (!n) fail(key, "is missing (required)");
+  if (!n->is_string()) fail(key, "must be a string in quotes");
+  std::string v(*n->value<std::string>());
+  out_->insert_or_assign(key, v);
+  return v;
+}
+
+std::string Section::text(const std::string& key, const std::string& fallback) {
+  if (has(key)) return text(key);
+  get(key);
+  out_->insert_or_assign(key, fallback);
+  return fallback;
+}
+
+std::vector<double> Section::numbers(const std::string& key, int size) {
+  const toml::node* n = get(key);
+  if (!n) fail(key, "is missing (required)");
+  const toml::array* a = n->as_array();
+  if (!a || int(a->size()) != size)
+    fail(key, "must be an array of " + std::to_string(size) + " numbers");
+  std::vector<double> v;
+  toml::array echo;
+  for (const auto& e : *a) {
+    v.push_back(to_number(key, e));
+    echo.push_back(v.back());
+  }
+  out_->insert_or_assign(key, echo);
+  return v;
+}
+
+std::vector<double> Section::numbers(const std::string& key, int size,
+                                     const std::vector<double>& fallback) {
+  if (has(key)) return numbers(key, size);
+  get(key);
+  toml::array echo;
+  for (double x : fallback) echo.push_back(x);
+  out_->insert_or_assign(key, echo);
+  return fallback;
+}
+
+std::vector<bool> Section::booleans(const std::string& key, int size,
+                                    const std::vector<bool>& fallback) {
+  const toml::node* n = get(key);
+  std::vector<bool> v = fallback;
+  if (n) {
+    const toml::array* a = n->as_array();
+    if (!a || int(a->size()) != size)
+      fail(key, "must be an array of " + std::to_string(size) + " booleans");
+    v.clear();
+    for (const auto& e : *a) {
+      if (!e.is_boolean()) fail(key, "must be an array of " + std::to_string(size) + " booleans");
+      v.push_back(*e.value<bool>());
+    }
+  }
+  toml::array echo;
+  for (bool b : v) echo.push_back(b);
+  out_->insert_or_assign(key, echo);
+  return v;
+}
+
+std::vector<std::array<double, 2>> Section::points(const std::string& key) {
+  const toml::node* n = get(key);
+  if (!n) fail(key, "is missing (required)");
+  const toml::array* a = n->as_array();
+  if (!a) fail(key, "must be an array of [x, y] points");
+  std::vector<std::array<double, 2>> pts;
+  toml::array echo;
+  for (const auto& e : *a) {
+    const toml::array* p = e.as_array();
+    if (!p || p->size() != 2) fail(key, "must be an array of [x, y] points");
+    pts.push_back({to_number(key, *p->get(0)), to_number(key, *p->get(1))});
+    echo.push_back(toml::array{pts.back()[0], pts.back()[1]});
+  }
+  out_->insert_or_assign(key, echo);
+  return pts;
+}
+
+void Section::finish() {
+  if (!table_) return;
+  for (const auto& kv : *table_) {
+    const std::string k(kv.first.str());
+    if (valid_.count(k)) continue;
+    std::string list;
+    for (const auto& v : valid_) list += (list.empty() ? "" : ", ") + v;
+    fail(k, "is unknown; valid keys in [" + (path_.empty() ? std::string("top level") : path_) +
+                "]: " + list);
+  }
+}
+
+}  // namespace geosph

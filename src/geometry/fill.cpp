@@ -1,0 +1,93 @@
+#include "geometry/fill.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "util/error.hpp"
+
+namespace geosph {
+namespace {
+
+// Lattice points min + (i + 1/2) dp inside [min, max), calling f(point).
+template <class F>
+void lattice(const std::vector<double>& lo, const std::vector<double>& hi, double dp, int dim, F&& f) {
+  int n[3] = {1, 1, 1};
+  for (int a = 0; a < dim; ++a) n[a] = int(std::floor((hi[a] - lo[a]) / dp + 1e-9));
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        std::array<double, 3> p{lo[0] + (i + 0.5) * dp, lo[1] + (j + 0.5) * dp, 0.0};
+        if (dim == 3) p[2] = lo[2] + (k + 0.5) * dp;
+        f(p);
+      }
+}
+
+bool inside_polygon(const std::vector<std::array<double, 2>>& poly, double x, double y) {
+  bool in = false;  // even-odd rule
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const auto& a = poly[i];
+    const auto& b = poly[j];
+    if ((a[1] > y) != (b[1] > y) && x < (b[0] - a[0]) * (y - a[1]) / (b[1] - a[1]) + a[0]) in = !in;
+  }
+  return in;
+}
+
+void fill_region(const Case& c, const RegionSpec& r, int index, int layers_default, HostParticles& out) {
+  const int dim = c.dimension;
+  const double dp = c.dp;
+  const std::size_t before = out.size();
+  auto add = [&](const std::array<double, 3>& p) {
+    out.x.push_back(p);
+    out.is_wall.push_back(r.is_wall ? 1 : 0);
+    out.material.push_back(r.material);
+    out.region.push_back(index);
+  };
+  if (r.type == "box") {
+    lattice(r.min, r.max, dp, dim, add);
+  } else if (r.type == "polygon") {
+    std::vector<double> lo{r.points[0][0], r.points[0][1]}, hi = lo;
+    for (const auto& p : r.points)
+      for (int a = 0; a < 2; ++a) {
+        lo[a] = std::min(lo[a], p[a]);
+        hi[a] = std::max(hi[a], p[a]);
+      }
+    // anchor the lattice on the bounding box so adjacent boxes and polygons line up
+    lattice(lo, hi, dp, 2, [&](const std::array<double, 3>& p) {
+      if (inside_polygon(r.points, p[0], p[1])) add(p);
+    });
+  } else {  // tank: the shell of `layers` particles around the interior box
+    const int L = r.layers > 0 ? r.layers : layers_default;
+    std::vector<double> lo = r.min, hi = r.max;
+    for (int a = 0; a < dim; ++a) {
+      lo[a] -= L * dp;
+      if (!(r.open_top && a == dim - 1)) hi[a] += L * dp;
+    }
+    // interior extent rounded to whole spacings, as the lattice sees it
+    std::vector<double> in_hi(dim);
+    for (int a = 0; a < dim; ++a)
+      in_hi[a] = r.min[a] + std::floor((r.max[a] - r.min[a]) / dp + 1e-9) * dp;
+    lattice(lo, hi, dp, dim, [&](const std::array<double, 3>& p) {
+      bool interior = true;
+      for (int a = 0; a < dim; ++a) interior = interior && p[a] > r.min[a] && p[a] < in_hi[a];
+      if (!interior) add(p);
+    });
+  }
+  if (out.size() == before) {
+    std::ostringstream s;
+    s << c.file << ": region [geometry." << r.name << "] holds no particles at dp = " << dp
+      << " (is it smaller than dp, or are its bounds reversed?)";
+    throw InputError(s.str());
+  }
+}
+
+}  // namespace
+
+HostParticles fill_regions(const Case& c, int layers_default) {
+  HostParticles out;
+  for (int pass = 0; pass < 2; ++pass)  // walls, then fluid
+    for (std::size_t k = 0; k < c.regions.size(); ++k)
+      if (c.regions[k].is_wall == (pass == 0)) fill_region(c, c.regions[k], int(k), layers_default, out);
+  return out;
+}
+
+}  // namespace geosph

@@ -1,0 +1,24 @@
+// Turns the case's regions into particles on a lattice of spacing dp (host side, once).
+// Boxes and polygons are filled at min + (i + 1/2) dp; a tank puts `layers` of wall particles
+// outside its interior box, so the wall surface is the interior boundary and the first fluid
+// and wall particles sit dp/2 on either side of it.
+#pragma once
+#include <vector>
+
+#include "case/case.hpp"
+
+namespace geosph {
+
+struct HostParticles {
+  std::vector<std::array<double, 3>> x;
+  std::vector<int> is_wall;   // 1 wall, 0 fluid
+  std::vector<int> material;  // index into the wall or fluid table
+  std::vector<int> region;    // index into Case::regions
+  std::size_t size() const { return x.size(); }
+};
+
+// Walls first, then fluid. `layers_default` is used where a tank asks for 0 layers.
+// Throws InputError for a region that holds no particles.
+HostParticles fill_regions(const Case& c, int layers_default);
+
+}  // namespace geosph

@@ -1,0 +1,35 @@
+// Particle snapshots: HDF5 files `particles_NNNNNN.h5` with the full state needed to restart
+// bit-identically, and `particles.xdmf`, the index that ParaView opens.
+// Vectors are stored as N x 3 (z = 0 in 2D) so ParaView reads them as vectors.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/real.hpp"
+
+namespace geosph {
+
+struct SnapshotData {
+  int dimension = 2;
+  double time = 0;
+  long step = 0;
+  int index = 0;                 // snapshot number
+  std::vector<Real> x, v, a;     // 3 per particle
+  std::vector<Real> m, rho, drho, p;
+  std::vector<int> material, kind;
+  std::size_t size() const { return m.size(); }
+};
+
+// Writes atomically (temporary name, then rename). Throws RunError on failure.
+void write_snapshot(const std::string& path, const SnapshotData& s);
+// Throws InputError naming the file when it is missing or not a GeoSPH snapshot.
+SnapshotData read_snapshot(const std::string& path);
+
+struct XdmfEntry {
+  std::string file;  // relative to the xdmf
+  double time;
+  std::size_t particles;
+};
+void write_xdmf(const std::string& path, const std::vector<XdmfEntry>& entries);
+
+}  // namespace geosph

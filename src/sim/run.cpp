@@ -1,0 +1,269 @@
+#include "sim/run.hpp"
+
+#include <Kokkos_Core.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+#include "io/snapshot.hpp"
+#include "io/text_files.hpp"
+#include "sim/simulation.hpp"
+#include "util/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace geosph {
+namespace {
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string snapshot_name(int index) {
+  std::ostringstream s;
+  s << "particles_" << std::setw(6) << std::setfill('0') << index << ".h5";
+  return s.str();
+}
+
+std::string format_seconds(double s) {
+  std::ostringstream o;
+  if (!std::isfinite(s)) return "?";
+  if (s < 120) o << std::fixed << std::setprecision(0) << s << " s";
+  else if (s < 7200) o << std::fixed << std::setprecision(1) << s / 60 << " min";
+  else o << std::fixed << std::setprecision(1) << s / 3600 << " h";
+  return o.str();
+}
+
+std::string probes_csv(const RunResult& r) {
+  std::ostringstream o;
+  o << "time";
+  for (const auto& n : r.probe_names) o << "," << n;
+  o << "\n" << std::setprecision(10);
+  for (const auto& row : r.probes) {
+    for (std::size_t k = 0; k < row.size(); ++k) o << (k ? "," : "") << row[k];
+    o << "\n";
+  }
+  return o.str();
+}
+
+// Rows of an earlier probes.csv up to time t (a restart continues the same table).
+std::vector<std::vector<double>> earlier_probes(const std::string& path, std::size_t cols, double t) {
+  std::vector<std::vector<double>> rows;
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) return rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) row.push_back(std::atof(cell.c_str()));
+    if (row.size() == cols && row[0] <= t + 1e-12) rows.push_back(row);
+  }
+  return rows;
+}
+
+template <int D>
+RunResult run_dim(const Case& c, const RunOptions& opt) {
+  RunResult r;
+  std::error_code ec;
+  fs::create_directories(opt.out_dir, ec);
+  if (ec) throw InputError(opt.out_dir + ": cannot create the output folder (" + ec.message() + ")");
+  const fs::path out(opt.out_dir);
+
+  Simulation<D> sim(c);
+  for (const auto& p : c.probes) r.probe_names.push_back(p.name);
+  r.particles = sim.particles();
+
+  std::vector<XdmfEntry> index;
+  int next_index = 0;
+  if (!opt.restart.empty()) {
+    const SnapshotData s = read_snapshot(opt.restart);
+    sim.restore(s);
+    next_index = s.index + 1;
+    r.probes = earlier_probes((out / "probes.csv").string(), r.probe_names.size() + 1, s.time);
+    for (int k = 0; k <= s.index; ++k) {  // keep the index of snapshots already in this folder
+      const fs::path f = out / snapshot_name(k);
+      if (fs::exists(f)) {
+        try {
+          const SnapshotData old = read_snapshot(f.string());
+          if (old.time <= s.time) index.push_back({snapshot_name(k), old.time, old.size()});
+        } catch (const InputError&) {
+        }
+      }
+    }
+  } else {
+    for (const auto& e : fs::directory_iterator(out, ec)) {  // stale files of an earlier run
+      const std::string name = e.path().filename().string();
+      if ((name.rfind("particles_", 0) == 0 && name.size() > 3 &&
+           name.substr(name.size() - 3) == ".h5") ||
+          name == "particles.xdmf" || name == "probes.csv" || name == "summary.json")
+        fs::remove(e.path(), ec);
+    }
+    sim.initialise();
+  }
+
+  // The resolved case, with what was derived and what built it.
+  {
+    toml::table resolved = c.resolved;
+    toml::table derived;
+    derived.insert("smoothing_length", sim.smoothing_length());
+    toml::array c0;
+    for (double v : sim.fluid_sound_speeds()) c0.push_back(v);
+    derived.insert("sound_speed", c0);
+    derived.insert("particles", sim.particles());
+    derived.insert("wall_particles", sim.walls());
+    derived.insert("fluid_particles", sim.fluid());
+    derived.insert("version", GEOSPH_VERSION);
+    derived.insert("backend", backend_name());
+    derived.insert("precision", GEOSPH_PRECISION);
+    resolved.insert_or_assign("derived", derived);
+    std::ostringstream s;
+    s << "# Resolved case: " << c.file << " with defaults and overrides applied.\n" << resolved << "\n";
+    write_file_atomically((out / "case.toml").string(), s.str());
+  }
+
+  auto write_snap = [&]() {
+    const std::string name = snapshot_name(next_index);
+    write_snapshot((out / name).string(), sim.capture(next_index));
+    index.push_back({name, sim.time(), std::size_t(sim.particles())});
+    write_xdmf((out / "particles.xdmf").string(), index);
+    write_file_atomically((out / "probes.csv").string(), probes_csv(r));
+    r.last_snapshot = (out / name).string();
+    ++next_index;
+  };
+  auto record_probes = [&]() {
+    std::vector<double> row{sim.time()};
+    for (double v : sim.probe_values()) row.push_back(v);
+    r.probes.push_back(row);
+  };
+
+  if (opt.restart.empty()) {
+    record_probes();
+    write_snap();
+  } else {
+    r.last_snapshot = opt.restart;
+  }
+  double next_output = next_index * c.output_every;
+  double next_probe = (std::floor(sim.time() / c.probe_every + 1e-9) + 1) * c.probe_every;
+
+  const bool tty = !opt.quiet && ::isatty(2);
+  const double t_start = sim.time();
+  const long step_start = sim.step();
+  const auto t0 = Clock::now();
+  double io_seconds = 0, last_report = 0;
+  g_stop_signal = 0;
+
+  while (sim.time() < c.t_end - 1e-12 && !g_stop_signal) {
+    const double dt = sim.next_dt();
+    try {
+      sim.advance(dt);
+    } catch (const RunError& e) {
+      write_file_atomically((out / "probes.csv").string(), probes_csv(r));
+      throw RunError(std::string(e.what()) + "\nLast good snapshot: " + r.last_snapshot);
+    }
+    if (sim.time() >= next_probe - 1e-12) {
+      record_probes();
+      while (next_probe <= sim.time() + 1e-12) next_probe += c.probe_every;
+    }
+    if (sim.time() >= next_output - 1e-12 || sim.time() >= c.t_end - 1e-12) {
+      const auto tio = Clock::now();
+      write_snap();
+      while (next_output <= sim.time() + 1e-12) next_output += c.output_every;
+      io_seconds += seconds_since(tio);
+    }
+    const double wall = seconds_since(t0);
+    if (!opt.quiet && (wall - last_report > (tty ? 0.25 : 10.0))) {
+      last_report = wall;
+      const double loop = wall - io_seconds;
+      const double rate = loop > 0 ? double(sim.particles()) * (sim.step() - step_start) / loop : 0;
+      const double eta = (c.t_end - sim.time()) / std::max(sim.time() - t_start, 1e-30) * wall;
+      std::ostringstream line;
+      line << "t = " << std::setprecision(4) << std::fixed << sim.time() << " / " << c.t_end
+           << " s  step " << sim.step() << "  dt " << std::scientific << std::setprecision(2) << dt
+           << "  " << std::fixed << std::setprecision(2) << rate / 1e6 << " M particle-steps/s  ETA "
+           << format_seconds(eta);
+      if (tty) std::cerr << "\r" << line.str() << "\033[K" << std::flush;
+      else std::cerr << line.str() << "\n";
+    }
+  }
+  if (tty) std::cerr << "\n";
+
+  const double wall = seconds_since(t0);
+  r.steps = sim.step() - step_start;
+  r.time = sim.time();
+  r.wall_seconds = wall - io_seconds;
+  r.particle_steps_per_second =
+      r.wall_seconds > 0 ? double(sim.particles()) * r.steps / r.wall_seconds : 0;
+  if (g_stop_signal) {
+    r.status = 128 + int(g_stop_signal);
+    if (r.last_snapshot.empty() || index.empty() || index.back().time != sim.time()) write_snap();
+  }
+  write_file_atomically((out / "probes.csv").string(), probes_csv(r));
+
+  std::ostringstream j;
+  j << std::setprecision(10) << "{\n"
+    << "  \"case\": \"" << json_escape(c.file) << "\",\n"
+    << "  \"status\": \"" << (r.status ? "interrupted" : "finished") << "\",\n"
+    << "  \"particles\": " << sim.particles() << ",\n"
+    << "  \"particles_by_kind\": {\"wall\": " << sim.walls() << ", \"fluid\": " << sim.fluid() << "},\n"
+    << "  \"steps\": " << r.steps << ",\n"
+    << "  \"time\": " << r.time << ",\n"
+    << "  \"wall_seconds\": " << r.wall_seconds << ",\n"
+    << "  \"particle_steps_per_second\": " << r.particle_steps_per_second << ",\n"
+    << "  \"threads\": " << backend_threads() << ",\n"
+    << "  \"backend\": \"" << backend_name() << "\",\n"
+    << "  \"precision\": \"" << GEOSPH_PRECISION << "\",\n"
+    << "  \"version\": \"" << GEOSPH_VERSION << "\"\n}\n";
+  write_file_atomically((out / "summary.json").string(), j.str());
+  return r;
+}
+
+template <int D>
+std::string check_dim(const Case& c) {
+  Simulation<D> sim(c);
+  const auto t0 = Clock::now();
+  sim.initialise();
+  const double eval = seconds_since(t0);
+  const double dt = sim.next_dt();
+  const double steps = std::ceil(c.t_end / dt);
+  std::ostringstream o;
+  o << c.file << ": " << D << "D, dp = " << c.dp << " m, h = " << sim.smoothing_length() << " m\n"
+    << "particles: " << sim.particles() << " (wall " << sim.walls() << ", fluid " << sim.fluid() << ")\n"
+    << "speed of sound: " << sim.sound_speed() << " m/s\n"
+    << "first dt: " << std::scientific << std::setprecision(3) << dt << " s\n" << std::defaultfloat
+    << "estimated cost: about " << steps << " steps, " << std::setprecision(3)
+    << steps * sim.particles() << " particle-steps, roughly " << format_seconds(steps * eval * 1.5)
+    << " on " << backend_threads() << " " << backend_name() << " thread(s) (from one timed force "
+    << "evaluation; dt shrinks as the flow speeds up)\n";
+  return o.str();
+}
+
+}  // namespace
+
+std::string backend_name() { return Kokkos::DefaultExecutionSpace::name(); }
+int backend_threads() { return Kokkos::DefaultExecutionSpace().concurrency(); }
+
+void install_stop_handlers() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+
+RunResult run_case(const Case& c, const RunOptions& opt) {
+  return c.dimension == 2 ? run_dim<2>(c, opt) : run_dim<3>(c, opt);
+}
+
+std::string check_case(const Case& c) { return c.dimension == 2 ? check_dim<2>(c) : check_dim<3>(c); }
+
+}  // namespace geosph

@@ -1,0 +1,44 @@
+// Running a case end to end: output folder, snapshots on a schedule, probes, progress line,
+// restart, Ctrl-C, summary. Used by the CLI and by the regression tests.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "case/case.hpp"
+
+namespace geosph {
+
+struct RunOptions {
+  std::string out_dir;       // output folder (created)
+  std::string restart;       // snapshot to continue from, or empty
+  bool quiet = false;        // no progress output (tests)
+};
+
+struct RunResult {
+  int status = 0;            // 0 finished, 130/143 interrupted by a signal
+  long steps = 0;            // steps taken in this run
+  double time = 0;           // simulated time reached
+  int particles = 0;
+  double wall_seconds = 0;   // step loop only
+  double particle_steps_per_second = 0;
+  std::vector<std::string> probe_names;
+  std::vector<std::vector<double>> probes;  // rows: time, then one value per probe
+  std::string last_snapshot;
+};
+
+// Throws InputError (bad case, bad restart file) or RunError (the run failed: non-finite state,
+// particle lost; the message names the step, the particle and the last good snapshot).
+RunResult run_case(const Case& c, const RunOptions& opt);
+
+// `geosph check`: particle counts, the first time step and an estimated cost, without running.
+std::string check_case(const Case& c);
+
+// Kokkos backend, thread count and precision, for --version and summaries.
+std::string backend_name();
+int backend_threads();
+
+// Installs SIGINT/SIGTERM handlers that ask the run loop to stop at the end of its step.
+void install_stop_handlers();
+
+}  // namespace geosph

@@ -1,0 +1,330 @@
+#include "sim/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "boundary/adami_wall.hpp"
+#include "diagnostics/probes.hpp"
+#include "geometry/fill.hpp"
+#include "integrate/predictor_corrector.hpp"
+#include "neighbour/reorder.hpp"
+#include "sph/fluid_rates.hpp"
+#include "sph/tait_eos.hpp"
+#include "util/error.hpp"
+
+namespace geosph {
+
+template <int D>
+Simulation<D>::Simulation(const Case& c) : case_(c) {
+  const double dp = c.dp, h = c.h_over_dp * dp, support = 2 * h;
+  const int layers = int(std::ceil(support / dp - 1e-9));
+  const HostParticles hp = fill_regions(c, layers);
+  const int n = int(hp.size());
+  double dpD = 1;
+  for (int a = 0; a < D; ++a) dpD *= dp;
+
+  // Gravity and the expected maximum speed sqrt(2 g H) set the default speed of sound.
+  double gmag = 0;
+  for (double g : c.gravity) gmag += g * g;
+  gmag = std::sqrt(gmag);
+  double zlo = std::numeric_limits<double>::max(), zhi = -zlo;
+  for (int i = 0; i < n; ++i)
+    if (!hp.is_wall[i]) {
+      zlo = std::min(zlo, hp.x[i][D - 1]);
+      zhi = std::max(zhi, hp.x[i][D - 1]);
+    }
+  const double H = zhi - zlo + dp;
+  for (const auto& f : c.fluids) {
+    double c0 = f.c0;
+    if (c0 == 0) {
+      if (gmag == 0)
+        throw InputError(c.file + ": [materials." + f.name +
+                         "] needs c0 when gravity is zero (no expected speed to derive it from)");
+      c0 = 10 * std::sqrt(2 * gmag * H);
+    }
+    c0_.push_back(c0);
+    c_max_ = std::max(c_max_, c0);
+  }
+
+  fluids_ = FluidTable("geosph::fluids", c.fluids.size());
+  auto fh = Kokkos::create_mirror_view(fluids_);
+  for (std::size_t k = 0; k < c.fluids.size(); ++k) {
+    const double rho0 = c.fluids[k].density, gam = c.fluids[k].gamma;
+    fh(k) = FluidMaterial{Real(rho0), Real(c0_[k]), Real(gam), Real(c0_[k] * c0_[k] * rho0 / gam)};
+  }
+  Kokkos::deep_copy(fluids_, fh);
+  walls_ = WallTable("geosph::walls", std::max<std::size_t>(c.walls.size(), 1));
+  auto wh = Kokkos::create_mirror_view(walls_);
+  for (std::size_t k = 0; k < c.walls.size(); ++k)
+    wh(k) = WallMaterial{c.walls[k].no_slip ? WallSlip::NoSlip : WallSlip::FreeSlip, c.walls[k].fluid};
+  Kokkos::deep_copy(walls_, wh);
+
+  // Domain and cells: at least one support radius wide.
+  for (int a = 0; a < D; ++a) {
+    const double len = c.domain_max[a] - c.domain_min[a];
+    grid_.lo[a] = Real(c.domain_min[a]);
+    grid_.length[a] = Real(len);
+    grid_.periodic[a] = c.periodic[a] ? 1 : 0;
+    grid_.nc[a] = std::max(1, int(std::floor(len / support)));
+    grid_.inv_cell[a] = Real(grid_.nc[a] / len);
+    if (c.periodic[a] && grid_.nc[a] < 3)
+      throw InputError(c.file + ": [domain] periodic axis " + std::to_string(a) +
+                       " must be at least 3 support radii (" + std::to_string(3 * support) + ") long");
+  }
+  double ncells = 1;
+  for (int a = 0; a < D; ++a) ncells *= grid_.nc[a];
+  if (ncells > 2e8) throw InputError(c.file + ": [domain] is too large for dp (over 2e8 cells)");
+  grid_.ncells = int(ncells);
+  grid_.support2 = Real(support * support);
+
+  // Particles: walls first, then fluid.
+  int n_wall = 0;
+  for (int i = 0; i < n; ++i) n_wall += hp.is_wall[i];
+  P_.allocate(n);
+  P_.n = n;
+  P_.n_wall = n_wall;
+  auto x = Kokkos::create_mirror_view(P_.x);
+  auto m = Kokkos::create_mirror_view(P_.m);
+  auto rho = Kokkos::create_mirror_view(P_.rho);
+  auto p = Kokkos::create_mirror_view(P_.p);
+  auto mat = Kokkos::create_mirror_view(P_.mat);
+  auto kind = Kokkos::create_mirror_view(P_.kind);
+  std::vector<double> surface(c.regions.size(), -std::numeric_limits<double>::max());
+  for (int i = 0; i < n; ++i)
+    surface[hp.region[i]] = std::max(surface[hp.region[i]], hp.x[i][D - 1] + 0.5 * dp);
+  for (int i = 0; i < n; ++i) {
+    for (int a = 0; a < D; ++a) {
+      x(i, a) = Real(hp.x[i][a]);
+      if (hp.x[i][a] < c.domain_min[a] || hp.x[i][a] > c.domain_max[a]) {
+        std::ostringstream s;
+        s << c.file << ": a particle of [geometry." << c.regions[hp.region[i]].name
+          << "] lies outside [domain] on axis " << a << " (at " << hp.x[i][a] << ")";
+        throw InputError(s.str());
+      }
+    }
+    const bool wall = hp.is_wall[i];
+    const int fl = wall ? c.walls[hp.material[i]].fluid : hp.material[i];
+    const FluidMaterial f = fh(fl);
+    m(i) = Real(c.fluids[fl].density * dpD);
+    kind(i) = wall ? int(Kind::Wall) : int(Kind::Fluid);
+    mat(i) = hp.material[i];
+    double pi = 0;
+    if (!wall && c.regions[hp.region[i]].hydrostatic)
+      pi = c.fluids[fl].density * (-c.gravity[D - 1]) * (surface[hp.region[i]] - hp.x[i][D - 1]);
+    p(i) = Real(std::max(0.0, pi));
+    rho(i) = tait_density(f, p(i));
+  }
+  Kokkos::deep_copy(P_.x, x);
+  Kokkos::deep_copy(P_.m, m);
+  Kokkos::deep_copy(P_.rho, rho);
+  Kokkos::deep_copy(P_.p, p);
+  Kokkos::deep_copy(P_.mat, mat);
+  Kokkos::deep_copy(P_.kind, kind);
+
+  prm_.kernel = SmoothingKernel<D>::make(
+      c.kernel == "cubic_spline" ? KernelType::CubicSpline : KernelType::WendlandC2, Real(h));
+  for (int a = 0; a < D; ++a) prm_.gravity[a] = Real(c.gravity[a]);
+  prm_.alpha = Real(c.alpha);
+  prm_.beta = Real(c.beta);
+  prm_.eta2 = Real(0.01 * h * h);
+  prm_.diffusion = c.diffusion == "none"      ? DensityDiffusion::None
+                   : c.diffusion == "molteni" ? DensityDiffusion::Molteni
+                                              : DensityDiffusion::Fourtakas;
+  prm_.delta = Real(c.delta);
+
+  int npressure = 0;
+  for (const auto& pr : c.probes) npressure += pr.type == ProbeType::Pressure;
+  probe_points_ = VectorView<D>("geosph::probe_points", npressure);
+  probe_out_ = ScalarView("geosph::probe_out", npressure);
+  auto pp = Kokkos::create_mirror_view(probe_points_);
+  int k = 0;
+  for (const auto& pr : c.probes)
+    if (pr.type == ProbeType::Pressure) {
+      for (int a = 0; a < D; ++a) pp(k, a) = Real(pr.point[a]);
+      ++k;
+    }
+  Kokkos::deep_copy(probe_points_, pp);
+}
+
+template <int D>
+void Simulation<D>::evaluate_forces() {
+  build_cell_list(grid_, P_.x, P_.n);
+  extrapolate_wall_state(P_, grid_, fluids_, walls_, prm_);
+  compute_fluid_rates(P_, grid_, fluids_, prm_);
+}
+
+template <int D>
+void Simulation<D>::initialise() {
+  build_cell_list(grid_, P_.x, P_.n);
+  reorder_by_cell(P_, grid_);
+  update_fluid_pressure(P_, fluids_);
+  evaluate_forces();
+  check_state();
+}
+
+template <int D>
+void Simulation<D>::advance(double dt) {
+  if (case_.reorder_every > 0 && step_ > 0 && step_ % case_.reorder_every == 0) {
+    build_cell_list(grid_, P_.x, P_.n);  // cells of the current state, so restarts reorder alike
+    reorder_by_cell(P_, grid_);
+  }
+  predict(P_, grid_, fluids_, Real(dt));
+  evaluate_forces();
+  correct(P_, grid_, fluids_, Real(dt));
+  time_ += dt;
+  ++step_;
+  check_state();
+}
+
+template <int D>
+double Simulation<D>::next_dt() const {
+  const double h = prm_.kernel.h;
+  double dt = case_.cfl * h / (c_max_ + scan_.v_max);
+  if (scan_.a_max > 0) dt = std::min(dt, case_.cfl * std::sqrt(h / scan_.a_max));
+  if (case_.dt_max > 0) dt = std::min(dt, case_.dt_max);
+  return dt;
+}
+
+template <int D>
+void Simulation<D>::check_state() {
+  scan_ = scan_fluid(P_, grid_);
+  if (scan_.bad < 0) return;
+  const int i = scan_.bad;
+  auto xi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(P_.x, i, Kokkos::ALL));
+  auto vi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(P_.v, i, Kokkos::ALL));
+  auto ri = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(P_.rho, i));
+  std::ostringstream s;
+  s << "step " << step_ << " (t = " << time_ << " s): fluid particle " << i << " went bad: x = (";
+  for (int a = 0; a < D; ++a) s << (a ? ", " : "") << xi(a);
+  s << "), v = (";
+  for (int a = 0; a < D; ++a) s << (a ? ", " : "") << vi(a);
+  s << "), rho = " << ri() << ". ";
+  bool finite = std::isfinite(double(ri()));
+  for (int a = 0; a < D; ++a) finite = finite && std::isfinite(double(xi(a))) && std::isfinite(double(vi(a)));
+  finite = finite && double(ri()) > 0;
+  s << (finite ? "It left the domain (a leak through a wall, or a domain too small)."
+               : "Its state is not finite or its density not positive (an unstable time step: lower sph.cfl?).");
+  throw RunError(s.str());
+}
+
+template <int D>
+std::vector<double> Simulation<D>::probe_values() const {
+  if (probe_points_.extent(0) > 0) probe_pressure(P_, grid_, prm_.kernel, probe_points_, probe_out_);
+  auto ph = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), probe_out_);
+  std::vector<double> out;
+  int k = 0;
+  for (const auto& pr : case_.probes) {
+    switch (pr.type) {
+      case ProbeType::Pressure: out.push_back(ph(k++)); break;
+      case ProbeType::Front: out.push_back(fluid_max_coordinate(P_, 0)); break;
+      case ProbeType::Surface:
+        out.push_back(surface_elevation(P_, Real(pr.x), prm_.kernel.h, Real(0.5 * case_.dp)));
+        break;
+    }
+  }
+  return out;
+}
+
+template <int D>
+double Simulation<D>::total_mass() const {
+  double sum = 0;
+  auto m = P_.m;
+  Kokkos::parallel_reduce(
+      "geosph::diagnostics::mass", Kokkos::RangePolicy<>(P_.fluid_begin(), P_.fluid_end()),
+      KOKKOS_LAMBDA(int i, double& s) { s += m(i); }, sum);
+  return sum;
+}
+
+template <int D>
+SnapshotData Simulation<D>::capture(int index) const {
+  SnapshotData s;
+  s.dimension = D;
+  s.time = time_;
+  s.step = step_;
+  s.index = index;
+  const int n = P_.n;
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.x);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.v);
+  auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.a);
+  auto m = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.m);
+  auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.rho);
+  auto drho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.drho);
+  auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.p);
+  auto mat = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.mat);
+  auto kind = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.kind);
+  s.x.assign(3 * n, 0);
+  s.v.assign(3 * n, 0);
+  s.a.assign(3 * n, 0);
+  for (int i = 0; i < n; ++i) {
+    for (int d = 0; d < D; ++d) {
+      s.x[3 * i + d] = x(i, d);
+      s.v[3 * i + d] = v(i, d);
+      s.a[3 * i + d] = a(i, d);
+    }
+    s.m.push_back(m(i));
+    s.rho.push_back(rho(i));
+    s.drho.push_back(drho(i));
+    s.p.push_back(p(i));
+    s.material.push_back(mat(i));
+    s.kind.push_back(kind(i));
+  }
+  return s;
+}
+
+template <int D>
+void Simulation<D>::restore(const SnapshotData& s) {
+  if (s.dimension != D)
+    throw InputError("snapshot is " + std::to_string(s.dimension) + "D but the case is " +
+                     std::to_string(D) + "D");
+  if (int(s.size()) != P_.n)
+    throw InputError("snapshot holds " + std::to_string(s.size()) + " particles but the case makes " +
+                     std::to_string(P_.n) + " (same case, same dp?)");
+  const int n = P_.n;
+  auto x = Kokkos::create_mirror_view(P_.x);
+  auto v = Kokkos::create_mirror_view(P_.v);
+  auto a = Kokkos::create_mirror_view(P_.a);
+  auto m = Kokkos::create_mirror_view(P_.m);
+  auto rho = Kokkos::create_mirror_view(P_.rho);
+  auto drho = Kokkos::create_mirror_view(P_.drho);
+  auto p = Kokkos::create_mirror_view(P_.p);
+  auto mat = Kokkos::create_mirror_view(P_.mat);
+  auto kind = Kokkos::create_mirror_view(P_.kind);
+  int n_wall = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int d = 0; d < D; ++d) {
+      x(i, d) = s.x[3 * i + d];
+      v(i, d) = s.v[3 * i + d];
+      a(i, d) = s.a[3 * i + d];
+    }
+    m(i) = s.m[i];
+    rho(i) = s.rho[i];
+    drho(i) = s.drho[i];
+    p(i) = s.p[i];
+    mat(i) = s.material[i];
+    kind(i) = s.kind[i];
+    n_wall += s.kind[i] == int(Kind::Wall);
+  }
+  if (n_wall != P_.n_wall) throw InputError("snapshot's wall particle count differs from the case's");
+  Kokkos::deep_copy(P_.x, x);
+  Kokkos::deep_copy(P_.v, v);
+  Kokkos::deep_copy(P_.a, a);
+  Kokkos::deep_copy(P_.m, m);
+  Kokkos::deep_copy(P_.rho, rho);
+  Kokkos::deep_copy(P_.drho, drho);
+  Kokkos::deep_copy(P_.p, p);
+  Kokkos::deep_copy(P_.mat, mat);
+  Kokkos::deep_copy(P_.kind, kind);
+  time_ = s.time;
+  step_ = s.step;
+  // Wall state and the cell list for probes; the stored forces are kept.
+  build_cell_list(grid_, P_.x, P_.n);
+  extrapolate_wall_state(P_, grid_, fluids_, walls_, prm_);
+  check_state();
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace geosph

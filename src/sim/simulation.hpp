@@ -1,0 +1,77 @@
+// One simulation in D dimensions: the particle set on device, the cell grid, the material
+// tables, and the time stepper. Host orchestration only; the physics lives in kernels/.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "case/case.hpp"
+#include "core/materials.hpp"
+#include "core/particles.hpp"
+#include "diagnostics/step_scan.hpp"
+#include "io/snapshot.hpp"
+#include "neighbour/cell_grid.hpp"
+#include "sph/sph_params.hpp"
+
+namespace geosph {
+
+template <int D>
+class Simulation {
+ public:
+  // Builds particles from the case geometry and derives every constant. Throws InputError.
+  explicit Simulation(const Case& c);
+
+  // Fresh start: neighbour lists, wall state and the forces at t = 0.
+  void initialise();
+  // Restart: takes the state of a snapshot (forces included), so stepping on is bit-identical.
+  void restore(const SnapshotData& s);
+  SnapshotData capture(int index) const;
+
+  // Time step from the CFL and force conditions on the current state.
+  double next_dt() const;
+  // One kick-drift-kick step. Throws RunError naming the particle if the state goes bad.
+  void advance(double dt);
+
+  // Probe values, in the case's probe order.
+  std::vector<double> probe_values() const;
+
+  double time() const { return time_; }
+  long step() const { return step_; }
+  int particles() const { return P_.n; }
+  int walls() const { return P_.n_wall; }
+  int fluid() const { return P_.n - P_.n_wall; }
+  double smoothing_length() const { return prm_.kernel.h; }
+  double sound_speed() const { return c_max_; }
+  const StepScan& scan() const { return scan_; }
+  double total_mass() const;
+  const Case& config() const { return case_; }
+  // Speed of sound each fluid ended up with (given, or 10 x the expected maximum speed).
+  const std::vector<double>& fluid_sound_speeds() const { return c0_; }
+
+  // Direct access for tests and benchmarks.
+  Particles<D>& particle_views() { return P_; }
+  CellGrid<D>& grid() { return grid_; }
+  const SphParams<D>& sph_params() const { return prm_; }
+  const FluidTable& fluid_table() const { return fluids_; }
+  const WallTable& wall_table() const { return walls_; }
+  // Neighbour build, wall extrapolation and force evaluation on the current positions.
+  void evaluate_forces();
+
+ private:
+  void check_state();  // scan the fluid; throw RunError on the first bad particle
+
+  Case case_;
+  Particles<D> P_;
+  CellGrid<D> grid_;
+  FluidTable fluids_;
+  WallTable walls_;
+  SphParams<D> prm_;
+  VectorView<D> probe_points_;
+  ScalarView probe_out_;
+  std::vector<double> c0_;
+  double c_max_ = 0;
+  double time_ = 0;
+  long step_ = 0;
+  StepScan scan_;
+};
+
+}  // namespace geosph
