@@ -39,6 +39,8 @@ if(GEOSPH_SANITIZE)
   target_compile_options(geosph_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(geosph_options INTERFACE -fsanitize=address,undefined)
 endif()
+# sqrt without errno bookkeeping: same results, a branch less in every pair loop.
+target_compile_options(geosph_options INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
 geosph_warnings(geosph_options)
 message(STATUS "GeoSPH ${PROJECT_VERSION}: precision ${GEOSPH_REAL}, native ${GEOSPH_NATIVE}")
 

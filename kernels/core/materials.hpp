@@ -14,6 +14,7 @@ struct FluidMaterial {
   Real c0;     // reference speed of sound
   Real gamma;  // Tait exponent (7 for water)
   Real B;      // c0^2 rho0 / gamma
+  int gamma_int;  // gamma when it is a whole number (7 for water), else 0: a fast exact power
 };
 
 enum class WallSlip : int { NoSlip = 0, FreeSlip = 1 };

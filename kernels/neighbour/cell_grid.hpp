@@ -1,6 +1,8 @@
 // Uniform cell-linked list over a fixed domain box, periodic along chosen axes.
-// Cells are at least one support radius wide, so all neighbours of a particle lie in the 3^D
-// cells around it. `sorted` lists particle indices cell by cell, ascending inside a cell (a
+// Cells are at least support/reach wide, so all neighbours of a particle lie in the
+// (2 reach + 1)^D cells around it. reach 2 makes ~30 % fewer distance checks, but reach 1 runs
+// the 2D force loop 1.3x faster on CPUs (3 long contiguous row ranges beat 5 short ones;
+// bench/README.md), so reach is 1. `sorted` lists particle indices cell by cell, ascending inside a cell (a
 // stable order, so every sum over neighbours runs in the same order on any thread count).
 //
 // The neighbour loop is written once here: callers pass a "pair law" callable
@@ -14,6 +16,7 @@ namespace geosph {
 
 template <int D>
 struct CellGrid {
+  static constexpr int reach = 1;  // cells per support radius (cell edge >= support / reach)
   Real lo[D];        // domain lower corner
   Real length[D];    // domain edge lengths
   Real inv_cell[D];  // 1 / cell edge length
@@ -49,37 +52,56 @@ struct CellGrid {
   }
 
   // Calls f(j, r_ij, r) for every particle j != self within the support of point xi.
+  // Cells are support/reach wide; the (2 reach + 1) cells of a row along axis 0 are contiguous in
+  // `sorted`, so each row is one range (two where a periodic axis 0 wraps).
   template <class XView, class F>
   KOKKOS_INLINE_FUNCTION void for_each_neighbour(const XView& x, const Vec<D>& xi, int self,
                                                  F&& f) const {
     int ci[D];
     for (int a = 0; a < D; ++a) ci[a] = axis_cell(xi[a], a);
-    constexpr int n_offsets = (D == 2) ? 9 : 27;
-    for (int o = 0; o < n_offsets; ++o) {
-      int code = o, idx = 0, stride = 1;
+    constexpr int span = 2 * reach + 1;
+    constexpr int rows = (D == 2) ? span : span * span;
+    for (int o = 0; o < rows; ++o) {
+      int code = o, base = 0, stride = nc[0];
       bool inside = true;
-      for (int a = 0; a < D; ++a) {
-        int c = ci[a] + (code % 3) - 1;
-        code /= 3;
+      for (int a = 1; a < D; ++a) {
+        int c = ci[a] + (code % span) - reach;
+        code /= span;
         if (c < 0 || c >= nc[a]) {
           if (!periodic[a]) { inside = false; break; }
           c = (c < 0) ? c + nc[a] : c - nc[a];
         }
-        idx += c * stride;
+        base += c * stride;
         stride *= nc[a];
       }
       if (!inside) continue;
-      const int end = cell_start(idx + 1);
-      for (int s = cell_start(idx); s < end; ++s) {
-        const int j = sorted(s);
-        if (j == self) continue;
-        Vec<D> rij;
-        for (int a = 0; a < D; ++a) rij[a] = xi[a] - x(j, a);
-        minimum_image(rij);
-        const Real r2 = dot(rij, rij);
-        if (r2 >= support2 || r2 <= Real(0)) continue;
-        f(j, rij, math::sqrt(r2));
+      int lo = ci[0] - reach, hi = ci[0] + reach;
+      int lo2 = 0, hi2 = -1;  // second range where axis 0 wraps
+      if (periodic[0]) {
+        if (lo < 0) { lo2 = lo + nc[0]; hi2 = nc[0] - 1; lo = 0; }
+        else if (hi >= nc[0]) { lo2 = 0; hi2 = hi - nc[0]; hi = nc[0] - 1; }
+      } else {
+        lo = lo < 0 ? 0 : lo;
+        hi = hi >= nc[0] ? nc[0] - 1 : hi;
       }
+      visit_range(x, xi, self, cell_start(base + lo), cell_start(base + hi + 1), f);
+      if (hi2 >= lo2) visit_range(x, xi, self, cell_start(base + lo2), cell_start(base + hi2 + 1), f);
+    }
+  }
+
+ private:
+  template <class XView, class F>
+  KOKKOS_INLINE_FUNCTION void visit_range(const XView& x, const Vec<D>& xi, int self, int begin,
+                                          int end, F& f) const {
+    for (int s = begin; s < end; ++s) {
+      const int j = sorted(s);
+      if (j == self) continue;
+      Vec<D> rij;
+      for (int a = 0; a < D; ++a) rij[a] = xi[a] - x(j, a);
+      minimum_image(rij);
+      const Real r2 = dot(rij, rij);
+      if (r2 >= support2 || r2 <= Real(0)) continue;
+      f(j, rij, math::sqrt(r2));
     }
   }
 };

@@ -8,14 +8,17 @@
 
 namespace geosph {
 
+// One division: with q = 1 / ((r^2 + eta^2) rho_ij), mu = h vr rho_ij q and 1/rho_ij = (r^2 + eta^2) q.
 template <int D>
 KOKKOS_INLINE_FUNCTION Vec<D> viscous_acceleration(const SphParams<D>& prm, Real m_j, Real c_ij,
                                                    Real rho_ij, const Vec<D>& v_ij,
                                                    const Vec<D>& r_ij, Real r, const Vec<D>& gradW) {
   const Real vr = dot(v_ij, r_ij);
   if (vr >= Real(0)) return Vec<D>::zero();
-  const Real mu = prm.kernel.h * vr / (r * r + prm.eta2);
-  const Real Pi = (-prm.alpha * c_ij * mu + prm.beta * mu * mu) / rho_ij;
+  const Real r2e = r * r + prm.eta2;
+  const Real q = Real(1) / (r2e * rho_ij);
+  const Real mu = prm.kernel.h * vr * rho_ij * q;
+  const Real Pi = mu * (-prm.alpha * c_ij + prm.beta * mu) * r2e * q;
   return (-m_j * Pi) * gradW;
 }
 

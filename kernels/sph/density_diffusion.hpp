@@ -12,14 +12,26 @@
 
 namespace geosph {
 
+// Per-particle constants of the term, computed once outside the neighbour loop.
+struct DiffusionCoefficients {
+  Real scale;       // -2 delta h c0
+  Real hydrostatic; // rho0 / c0^2 for Fourtakas, 0 for Molteni
+};
+
 template <int D>
-KOKKOS_INLINE_FUNCTION Real density_diffusion_term(const SphParams<D>& prm, const FluidMaterial& f,
-                                                   Real rho_i, Real rho_j, Real m_j,
-                                                   const Vec<D>& r_ij, Real F) {
-  Real drho = rho_j - rho_i;
-  if (prm.diffusion == DensityDiffusion::Fourtakas)
-    drho += f.rho0 * dot(prm.gravity, r_ij) / (f.c0 * f.c0);  // -(p_H,j - p_H,i)/c0^2
-  return Real(-2) * prm.delta * prm.kernel.h * f.c0 * drho * F * (m_j / rho_j);
+KOKKOS_INLINE_FUNCTION DiffusionCoefficients diffusion_coefficients(const SphParams<D>& prm,
+                                                                    const FluidMaterial& f) {
+  return {Real(-2) * prm.delta * prm.kernel.h * f.c0,
+          prm.diffusion == DensityDiffusion::Fourtakas ? f.rho0 / (f.c0 * f.c0) : Real(0)};
+}
+
+// V_j = m_j / rho_j, F = dW/dr / r.
+template <int D>
+KOKKOS_INLINE_FUNCTION Real density_diffusion_term(const DiffusionCoefficients& k,
+                                                   const Vec<D>& gravity, Real rho_i, Real rho_j,
+                                                   Real V_j, const Vec<D>& r_ij, Real F) {
+  const Real drho = rho_j - rho_i + k.hydrostatic * dot(gravity, r_ij);  // - (p_H,j - p_H,i)/c0^2
+  return k.scale * drho * F * V_j;
 }
 
 }  // namespace geosph

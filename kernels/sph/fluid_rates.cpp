@@ -17,25 +17,30 @@ struct FluidRates {
   KOKKOS_INLINE_FUNCTION void operator()(int i) const {
     const Vec<D> x_i = load<D>(P.x, i);
     const Vec<D> v_i = load<D>(P.v, i);
-    const Real rho_i = P.rho(i), p_i = P.p(i);
-    const FluidMaterial f_i = fluids(P.mat(i));
+    const Real rho_i = P.rho(i), p_i = P.p(i), inv_rho_i = Real(1) / rho_i;
+    const int mat_i = P.mat(i);
+    const FluidMaterial f_i = fluids(mat_i);
+    const DiffusionCoefficients diff = diffusion_coefficients(prm, f_i);
+    const bool diffuse = prm.diffusion != DensityDiffusion::None;
     Real drho = 0;
     Vec<D> acc = prm.gravity;
     grid.for_each_neighbour(P.x, x_i, i, [&](int j, const Vec<D>& r_ij, Real r) {
       const Real F = prm.kernel.dWdr_over_r(r);
       const Vec<D> gradW = F * r_ij;
-      const Real m_j = P.m(j), rho_j = P.rho(j);
+      const Real m_j = P.m(j), rho_j = P.rho(j), inv_rho_j = Real(1) / rho_j;
       const bool wall = P.kind(j) == int(Kind::Wall);
       // continuity uses the wall's own velocity, viscosity the Adami-extrapolated one
-      drho += continuity_term(m_j, v_i - load<D>(P.v, j), gradW);
+      const Vec<D> v_j = load<D>(P.v, j);
+      drho += continuity_term(m_j, v_i - v_j, gradW);
       Real c_j = f_i.c0;
       if (!wall) {
-        c_j = fluids(P.mat(j)).c0;
-        if (prm.diffusion != DensityDiffusion::None)
-          drho += density_diffusion_term(prm, f_i, rho_i, rho_j, m_j, r_ij, F);
+        const int mat_j = P.mat(j);
+        if (mat_j != mat_i) c_j = fluids(mat_j).c0;
+        if (diffuse)
+          drho += density_diffusion_term(diff, prm.gravity, rho_i, rho_j, m_j * inv_rho_j, r_ij, F);
       }
-      acc += pressure_acceleration(m_j, p_i, P.p(j), rho_i, rho_j, gradW);
-      const Vec<D> v_ij = v_i - (wall ? load<D>(P.vg, j) : load<D>(P.v, j));
+      acc += pressure_acceleration(m_j, p_i, P.p(j), inv_rho_i * inv_rho_j, gradW);
+      const Vec<D> v_ij = v_i - (wall ? load<D>(P.vg, j) : v_j);
       acc += viscous_acceleration(prm, m_j, Real(0.5) * (f_i.c0 + c_j), Real(0.5) * (rho_i + rho_j),
                                   v_ij, r_ij, r, gradW);
     });

@@ -6,10 +6,11 @@
 
 namespace geosph {
 
+// inv_rho_i_rho_j = 1 / (rho_i rho_j), formed by the caller from per-particle inverses.
 template <int D>
-KOKKOS_INLINE_FUNCTION Vec<D> pressure_acceleration(Real m_j, Real p_i, Real p_j, Real rho_i,
-                                                    Real rho_j, const Vec<D>& gradW) {
-  return (-m_j * (p_i + p_j) / (rho_i * rho_j)) * gradW;
+KOKKOS_INLINE_FUNCTION Vec<D> pressure_acceleration(Real m_j, Real p_i, Real p_j,
+                                                    Real inv_rho_i_rho_j, const Vec<D>& gradW) {
+  return (-m_j * (p_i + p_j) * inv_rho_i_rho_j) * gradW;
 }
 
 }  // namespace geosph

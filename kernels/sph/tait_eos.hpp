@@ -6,8 +6,21 @@
 
 namespace geosph {
 
+// x^n for a whole n >= 1 by repeated squaring (pow() costs ~10x more and is on every step).
+KOKKOS_INLINE_FUNCTION Real integer_power(Real x, int n) {
+  Real r = 1;
+  while (n > 0) {
+    if (n & 1) r *= x;
+    x *= x;
+    n >>= 1;
+  }
+  return r;
+}
+
 KOKKOS_INLINE_FUNCTION Real tait_pressure(const FluidMaterial& f, Real rho) {
-  return f.B * (math::pow(rho / f.rho0, f.gamma) - Real(1));
+  const Real ratio = rho / f.rho0;
+  const Real power = f.gamma_int > 0 ? integer_power(ratio, f.gamma_int) : math::pow(ratio, f.gamma);
+  return f.B * (power - Real(1));
 }
 
 KOKKOS_INLINE_FUNCTION Real tait_density(const FluidMaterial& f, Real p) {

@@ -52,7 +52,8 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
   auto fh = Kokkos::create_mirror_view(fluids_);
   for (std::size_t k = 0; k < c.fluids.size(); ++k) {
     const double rho0 = c.fluids[k].density, gam = c.fluids[k].gamma;
-    fh(k) = FluidMaterial{Real(rho0), Real(c0_[k]), Real(gam), Real(c0_[k] * c0_[k] * rho0 / gam)};
+    const int gi = (gam == std::floor(gam) && gam >= 1 && gam <= 16) ? int(gam) : 0;
+    fh(k) = FluidMaterial{Real(rho0), Real(c0_[k]), Real(gam), Real(c0_[k] * c0_[k] * rho0 / gam), gi};
   }
   Kokkos::deep_copy(fluids_, fh);
   walls_ = WallTable("geosph::walls", std::max<std::size_t>(c.walls.size(), 1));
@@ -67,11 +68,13 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
     grid_.lo[a] = Real(c.domain_min[a]);
     grid_.length[a] = Real(len);
     grid_.periodic[a] = c.periodic[a] ? 1 : 0;
-    grid_.nc[a] = std::max(1, int(std::floor(len / support)));
+    const int reach = CellGrid<D>::reach;
+    grid_.nc[a] = std::max(1, int(std::floor(len / (support / reach))));
     grid_.inv_cell[a] = Real(grid_.nc[a] / len);
-    if (c.periodic[a] && grid_.nc[a] < 3)
-      throw InputError(c.file + ": [domain] periodic axis " + std::to_string(a) +
-                       " must be at least 3 support radii (" + std::to_string(3 * support) + ") long");
+    if (c.periodic[a] && grid_.nc[a] < 2 * reach + 1)
+      throw InputError(c.file + ": [domain] periodic axis " + std::to_string(a) + " must be at least " +
+                       std::to_string((2 * reach + 1) * support / reach) + " m long (" +
+                       std::to_string(2 * reach + 1) + " cells of support/" + std::to_string(reach) + ")");
   }
   double ncells = 1;
   for (int a = 0; a < D; ++a) ncells *= grid_.nc[a];

@@ -1,0 +1,121 @@
+// WCSPH kernels: neighbour build, the fused density + momentum gather, Adami walls, whole step.
+// Rates: items_per_second = particle-steps/s (or particles/s for one kernel); "interactions/s"
+// counts fluid neighbour pairs evaluated.
+#include <Kokkos_Core.hpp>
+#include <benchmark/benchmark.h>
+
+#include "bench_common.hpp"
+#include "boundary/adami_wall.hpp"
+#include "sph/fluid_rates.hpp"
+
+namespace geosph::bench {
+
+template <int D>
+double fluid_interactions(Simulation<D>& sim) {
+  const Particles<D> P = sim.particle_views();
+  const CellGrid<D> g = sim.grid();
+  long long total = 0;
+  Kokkos::parallel_reduce(
+      "geosph::bench::count_pairs", Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()),
+      KOKKOS_LAMBDA(int i, long long& s) {
+        g.for_each_neighbour(P.x, load<D>(P.x, i), i, [&](int, const Vec<D>&, Real) { ++s; });
+      },
+      total);
+  return double(total);
+}
+
+template <int D>
+void BM_NeighbourBuild(benchmark::State& state) {
+  auto sim = dam_break<D>(int(state.range(0)));
+  auto& P = sim->particle_views();
+  for (auto _ : state) {
+    build_cell_list(sim->grid(), P.x, P.n);
+    Kokkos::fence();
+  }
+  state.SetItemsProcessed(state.iterations() * P.n);
+  state.counters["particles"] = P.n;
+}
+
+template <int D>
+void BM_FluidRates(benchmark::State& state) {
+  auto sim = dam_break<D>(int(state.range(0)));
+  auto& P = sim->particle_views();
+  const double pairs = fluid_interactions(*sim);
+  for (auto _ : state) {
+    compute_fluid_rates(P, sim->grid(), sim->fluid_table(), sim->sph_params());
+    Kokkos::fence();
+  }
+  state.SetItemsProcessed(state.iterations() * (P.n - P.n_wall));
+  state.counters["particles"] = P.n;
+  state.counters["interactions/s"] =
+      benchmark::Counter(pairs * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+template <int D>
+void BM_AdamiWalls(benchmark::State& state) {
+  auto sim = dam_break<D>(int(state.range(0)));
+  auto& P = sim->particle_views();
+  for (auto _ : state) {
+    extrapolate_wall_state(P, sim->grid(), sim->fluid_table(), sim->wall_table(), sim->sph_params());
+    Kokkos::fence();
+  }
+  state.SetItemsProcessed(state.iterations() * P.n_wall);
+  state.counters["wall_particles"] = P.n_wall;
+}
+
+template <int D>
+void BM_FullStep(benchmark::State& state) {
+  auto sim = dam_break<D>(int(state.range(0)));
+  const double pairs = fluid_interactions(*sim);
+  for (auto _ : state) {
+    sim->advance(sim->next_dt());
+    Kokkos::fence();
+  }
+  state.SetItemsProcessed(state.iterations() * sim->particles());
+  state.counters["particles"] = sim->particles();
+  state.counters["interactions/s"] =
+      benchmark::Counter(pairs * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+#define GEOSPH_SIZES_2D ->Arg(10000)->Arg(40000)->Arg(160000)->Unit(benchmark::kMillisecond)->UseRealTime()
+#define GEOSPH_SIZES_3D ->Arg(40000)->Unit(benchmark::kMillisecond)->UseRealTime()
+BENCHMARK_TEMPLATE(BM_NeighbourBuild, 2) GEOSPH_SIZES_2D;
+BENCHMARK_TEMPLATE(BM_FluidRates, 2) GEOSPH_SIZES_2D;
+BENCHMARK_TEMPLATE(BM_AdamiWalls, 2) GEOSPH_SIZES_2D;
+BENCHMARK_TEMPLATE(BM_FullStep, 2) GEOSPH_SIZES_2D;
+BENCHMARK_TEMPLATE(BM_NeighbourBuild, 3) GEOSPH_SIZES_3D;
+BENCHMARK_TEMPLATE(BM_FluidRates, 3) GEOSPH_SIZES_3D;
+BENCHMARK_TEMPLATE(BM_FullStep, 3) GEOSPH_SIZES_3D;
+
+template double fluid_interactions<2>(Simulation<2>&);
+template double fluid_interactions<3>(Simulation<3>&);
+
+}  // namespace geosph::bench
+
+#include "diagnostics/step_scan.hpp"
+#include "integrate/predictor_corrector.hpp"
+namespace geosph::bench {
+template <int D>
+void BM_PredictCorrect(benchmark::State& state) {
+  auto sim = dam_break<D>(int(state.range(0)));
+  auto& P = sim->particle_views();
+  for (auto _ : state) {
+    predict(P, sim->grid(), sim->fluid_table(), Real(1e-9));
+    correct(P, sim->grid(), sim->fluid_table(), Real(1e-9));
+    Kokkos::fence();
+  }
+  state.SetItemsProcessed(state.iterations() * P.n);
+}
+template <int D>
+void BM_StepScan(benchmark::State& state) {
+  auto sim = dam_break<D>(int(state.range(0)));
+  auto& P = sim->particle_views();
+  for (auto _ : state) {
+    auto s = scan_fluid(P, sim->grid());
+    benchmark::DoNotOptimize(s);
+  }
+  state.SetItemsProcessed(state.iterations() * P.n);
+}
+BENCHMARK_TEMPLATE(BM_PredictCorrect, 2) GEOSPH_SIZES_2D;
+BENCHMARK_TEMPLATE(BM_StepScan, 2) GEOSPH_SIZES_2D;
+}  // namespace geosph::bench
