@@ -1,5 +1,5 @@
 // Shared set-up for the benchmarks: a dam-break lattice from the case files in cases/, at a
-// spacing chosen to give about the requested particle count, with its forces evaluated once.
+// spacing chosen to give about the requested particle count, 200 steps into the collapse.
 #pragma once
 #include <cmath>
 #include <memory>
@@ -19,6 +19,9 @@ std::unique_ptr<Simulation<D>> dam_break(int target_particles) {
   const Case c = load_case(file, {"dp=a/" + std::to_string(int(std::round(n)))});
   auto sim = std::make_unique<Simulation<D>>(c);
   sim->initialise();
+  // Let the column start to collapse: a moving, slightly disordered state measures the branchy
+  // neighbour loop honestly (a perfect lattice flatters branch prediction).
+  for (int k = 0; k < 200; ++k) sim->advance(sim->next_dt());
   return sim;
 }
 

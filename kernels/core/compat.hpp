@@ -9,6 +9,14 @@
 #define GEOSPH_KOKKOS_MATH Kokkos::Experimental
 #endif
 
+// Forces a pair-law lambda to inline into the neighbour loop on host compilers (GCC otherwise
+// keeps it out of line and the force loop runs ~1.5x slower); device compilers inline anyway.
+#if defined(__GNUC__) && !defined(__CUDACC__) && !defined(__HIPCC__)
+#define GEOSPH_INLINE_LAMBDA __attribute__((always_inline))
+#else
+#define GEOSPH_INLINE_LAMBDA
+#endif
+
 namespace geosph::math {
 
 template <class T> KOKKOS_INLINE_FUNCTION T sqrt(T x) { return GEOSPH_KOKKOS_MATH::sqrt(x); }

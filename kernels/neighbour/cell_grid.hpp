@@ -1,8 +1,8 @@
 // Uniform cell-linked list over a fixed domain box, periodic along chosen axes.
 // Cells are at least support/reach wide, so all neighbours of a particle lie in the
-// (2 reach + 1)^D cells around it. reach 2 makes ~30 % fewer distance checks, but reach 1 runs
-// the 2D force loop 1.3x faster on CPUs (3 long contiguous row ranges beat 5 short ones;
-// bench/README.md), so reach is 1. `sorted` lists particle indices cell by cell, ascending inside a cell (a
+// (2 reach + 1)^D cells around it. reach 2 makes ~30 % fewer distance checks than reach 1
+// (5 x 5 cells of support/2 against 3 x 3 of one support in 2D): the 2D force loop runs 1.17x
+// faster, the whole step 1.04x (bench/README.md). `sorted` lists particle indices cell by cell, ascending inside a cell (a
 // stable order, so every sum over neighbours runs in the same order on any thread count).
 //
 // The neighbour loop is written once here: callers pass a "pair law" callable
@@ -16,7 +16,7 @@ namespace geosph {
 
 template <int D>
 struct CellGrid {
-  static constexpr int reach = 1;  // cells per support radius (cell edge >= support / reach)
+  static constexpr int reach = 2;  // cells per support radius (cell edge >= support / reach)
   Real lo[D];        // domain lower corner
   Real length[D];    // domain edge lengths
   Real inv_cell[D];  // 1 / cell edge length
@@ -55,10 +55,14 @@ struct CellGrid {
   // Cells are support/reach wide; the (2 reach + 1) cells of a row along axis 0 are contiguous in
   // `sorted`, so each row is one range (two where a periodic axis 0 wraps).
   template <class XView, class F>
-  KOKKOS_INLINE_FUNCTION void for_each_neighbour(const XView& x, const Vec<D>& xi, int self,
+  KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbour(const XView& x, const Vec<D>& xi, int self,
                                                  F&& f) const {
     int ci[D];
     for (int a = 0; a < D; ++a) ci[a] = axis_cell(xi[a], a);
+    int buf_j[buffer];
+    Real buf_r2[buffer];
+    Real buf_r[buffer][D];
+    int nbuf = 0;
     constexpr int span = 2 * reach + 1;
     constexpr int rows = (D == 2) ? span : span * span;
     for (int o = 0; o < rows; ++o) {
@@ -75,33 +79,51 @@ struct CellGrid {
         stride *= nc[a];
       }
       if (!inside) continue;
-      int lo = ci[0] - reach, hi = ci[0] + reach;
-      int lo2 = 0, hi2 = -1;  // second range where axis 0 wraps
+      // [begin, end) ranges of `sorted` for this row: one, or two where periodic axis 0 wraps
+      const int lo = ci[0] - reach, hi = ci[0] + reach;
+      int seg_lo[2] = {lo, 0}, seg_hi[2] = {hi, -1};
       if (periodic[0]) {
-        if (lo < 0) { lo2 = lo + nc[0]; hi2 = nc[0] - 1; lo = 0; }
-        else if (hi >= nc[0]) { lo2 = 0; hi2 = hi - nc[0]; hi = nc[0] - 1; }
+        if (lo < 0) { seg_lo[0] = 0; seg_lo[1] = lo + nc[0]; seg_hi[1] = nc[0] - 1; }
+        else if (hi >= nc[0]) { seg_hi[0] = nc[0] - 1; seg_hi[1] = hi - nc[0]; }
       } else {
-        lo = lo < 0 ? 0 : lo;
-        hi = hi >= nc[0] ? nc[0] - 1 : hi;
+        seg_lo[0] = lo < 0 ? 0 : lo;
+        seg_hi[0] = hi >= nc[0] ? nc[0] - 1 : hi;
       }
-      visit_range(x, xi, self, cell_start(base + lo), cell_start(base + hi + 1), f);
-      if (hi2 >= lo2) visit_range(x, xi, self, cell_start(base + lo2), cell_start(base + hi2 + 1), f);
+      const int nseg = seg_hi[1] >= seg_lo[1] ? 2 : 1;
+      for (int g = 0; g < nseg; ++g) {
+        const int end = cell_start(base + seg_hi[g] + 1);
+        for (int s = cell_start(base + seg_lo[g]); s < end; ++s) {
+          // Branch-free filter into a small buffer: whether a candidate is inside the support is
+          // close to a coin toss in a moving flow, and mispredicting it costs more than the test.
+          const int j = sorted(s);
+          Vec<D> rij;
+          for (int a = 0; a < D; ++a) rij[a] = xi[a] - x(j, a);
+          minimum_image(rij);
+          const Real r2 = dot(rij, rij);
+          buf_j[nbuf] = j;
+          buf_r2[nbuf] = r2;
+          for (int a = 0; a < D; ++a) buf_r[nbuf][a] = rij[a];
+          nbuf += (r2 < support2) & (r2 > Real(0)) & (j != self);
+          if (nbuf == buffer) {
+            flush(buf_j, buf_r2, buf_r, nbuf, f);
+            nbuf = 0;
+          }
+        }
+      }
     }
+    flush(buf_j, buf_r2, buf_r, nbuf, f);
   }
 
  private:
-  template <class XView, class F>
-  KOKKOS_INLINE_FUNCTION void visit_range(const XView& x, const Vec<D>& xi, int self, int begin,
-                                          int end, F& f) const {
-    for (int s = begin; s < end; ++s) {
-      const int j = sorted(s);
-      if (j == self) continue;
+  static constexpr int buffer = 32;
+
+  template <class F>
+  KOKKOS_FORCEINLINE_FUNCTION static void flush(const int* buf_j, const Real* buf_r2,
+                                           const Real (*buf_r)[D], int nbuf, F& f) {
+    for (int k = 0; k < nbuf; ++k) {
       Vec<D> rij;
-      for (int a = 0; a < D; ++a) rij[a] = xi[a] - x(j, a);
-      minimum_image(rij);
-      const Real r2 = dot(rij, rij);
-      if (r2 >= support2 || r2 <= Real(0)) continue;
-      f(j, rij, math::sqrt(r2));
+      for (int a = 0; a < D; ++a) rij[a] = buf_r[k][a];
+      f(buf_j[k], rij, math::sqrt(buf_r2[k]));
     }
   }
 };
