@@ -1,1 +1,38 @@
+# ctest: unit tests (kernels against exact answers), regression tests (cases against data), and
+# CLI tests (bad input, thread determinism). OpenMP tests run with 2 threads unless they say so.
+find_package(GTest REQUIRED)
 
+add_library(geosph_test_main STATIC test_main.cpp)
+target_link_libraries(geosph_test_main PUBLIC geosph_core GTest::gtest)
+target_compile_definitions(geosph_test_main PUBLIC GEOSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           GEOSPH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
+
+set(GEOSPH_TEST_ENV "OMP_PROC_BIND=false;KOKKOS_NUM_THREADS=2")
+
+function(geosph_gtest name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE geosph_test_main)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${GEOSPH_TEST_ENV}")
+endfunction()
+
+geosph_gtest(unit_neighbour unit/test_neighbour.cpp)
+geosph_gtest(unit_kernels unit/test_kernels.cpp)
+geosph_gtest(unit_case unit/test_case.cpp)
+geosph_gtest(regression_still_water regression/test_still_water.cpp)
+geosph_gtest(regression_dam_break regression/test_dam_break.cpp)
+geosph_gtest(regression_restart regression/test_restart.cpp)
+set_tests_properties(regression_still_water regression_dam_break regression_restart
+                     PROPERTIES LABELS regression)
+
+add_test(NAME cli_bad_input
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:geosph>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output/cli_bad_input)
+add_test(NAME cli_thread_determinism
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/thread_determinism.sh $<TARGET_FILE:geosph>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output/cli_threads)
+add_test(NAME cli_interrupt
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh $<TARGET_FILE:geosph>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output/cli_interrupt)
+set_tests_properties(cli_bad_input cli_thread_determinism cli_interrupt PROPERTIES
+                     ENVIRONMENT "OMP_PROC_BIND=false")

@@ -128,6 +128,11 @@ struct CellGrid {
   }
 };
 
+// The grid over [lo, hi) for interaction radius `support` (host; allocates nothing yet).
+// The caller checks that periodic axes hold at least 2 reach + 1 cells.
+template <int D>
+CellGrid<D> make_cell_grid(const double* lo, const double* hi, const bool* periodic, double support);
+
 // Rebuilds cell_of, cell_start and sorted for particles [0, n) (device, every step).
 template <int D>
 void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n);

@@ -2,6 +2,8 @@
 // Atomics only decide slots; the final per-bin sort makes the order independent of threads.
 #include "neighbour/cell_grid.hpp"
 
+#include <cmath>
+
 namespace geosph {
 
 void counting_sort(const IntView& keys, int n, int nbins, const IntView& offsets,
@@ -40,6 +42,25 @@ void counting_sort(const IntView& keys, int n, int nbins, const IntView& offsets
 }
 
 template <int D>
+CellGrid<D> make_cell_grid(const double* lo, const double* hi, const bool* periodic, double support) {
+  CellGrid<D> g;
+  long long ncells = 1;
+  for (int a = 0; a < D; ++a) {
+    const double len = hi[a] - lo[a];
+    g.lo[a] = Real(lo[a]);
+    g.length[a] = Real(len);
+    g.periodic[a] = periodic[a] ? 1 : 0;
+    const double n = std::floor(len / (support / CellGrid<D>::reach));
+    g.nc[a] = n < 1 ? 1 : (n > 1e9 ? 1000000000 : int(n));
+    g.inv_cell[a] = Real(g.nc[a] / len);
+    ncells *= g.nc[a];
+  }
+  g.ncells = ncells > 2000000000LL ? -1 : int(ncells);  // -1: too many cells
+  g.support2 = Real(support * support);
+  return g;
+}
+
+template <int D>
 void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n) {
   if (int(grid.cell_of.extent(0)) < n) {
     grid.cell_of = IntView("geosph::cell_of", n);
@@ -57,6 +78,8 @@ void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n) {
   counting_sort(cell_of, n, grid.ncells, grid.cell_start, grid.sorted, grid.counts);
 }
 
+template CellGrid<2> make_cell_grid<2>(const double*, const double*, const bool*, double);
+template CellGrid<3> make_cell_grid<3>(const double*, const double*, const bool*, double);
 template void build_cell_list<2>(CellGrid<2>&, const VectorView<2>&, int);
 template void build_cell_list<3>(CellGrid<3>&, const VectorView<3>&, int);
 

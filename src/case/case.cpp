@@ -58,8 +58,15 @@ void read_materials(Section& root, Case& c) {
   Section mats = root.table("materials");
   const std::vector<std::string> names = mats.subtable_names();
   std::vector<std::string> fluid_names;  // pass 1: walls may name any fluid
-  for (const auto& name : names)
-    if (mats.peek_text(name, "model") == "tait") fluid_names.push_back(name);
+  for (const auto& name : names) {
+    const std::string model = mats.peek_text(name, "model");
+    if (model == "tait") fluid_names.push_back(name);
+    else if (model != "wall") {
+      Section m = mats.table(name);
+      m.text("model");  // missing or not a string: says so
+      m.fail("model", "unknown model '" + model + "' (known: tait, wall)");
+    }
+  }
   for (const auto& name : names) {
     Section m = mats.table(name);
     const std::string model = m.text("model");

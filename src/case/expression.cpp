@@ -44,25 +44,25 @@ class Parser {
     }
   }
   double product() {
-    double v = power();
+    double v = unary();
     for (;;) {
-      if (eat('*')) v *= power();
+      if (eat('*')) v *= unary();
       else if (eat('/')) {
-        const double d = power();
+        const double d = unary();
         if (d == 0) fail("division by zero");
         v /= d;
       } else return v;
     }
   }
-  double power() {
-    const double b = unary();
-    if (eat('^')) return std::pow(b, power());
-    return b;
-  }
-  double unary() {
+  double unary() {  // binds looser than ^, so -a^2 = -(a^2)
     if (eat('-')) return -unary();
     if (eat('+')) return unary();
-    return atom();
+    return power();
+  }
+  double power() {
+    const double b = atom();
+    if (eat('^')) return std::pow(b, unary());
+    return b;
   }
   double atom() {
     skip();

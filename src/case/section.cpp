@@ -20,7 +20,7 @@ const toml::node* Section::get(const std::string& key) {
 
 std::string Section::where(const std::string& key) const {
   const std::string k = full(key);
-  if (ctx_->from_cli.count(k)) return "--set " + k;
+  if (ctx_->from_cli.count(k)) return "--set " + k + ": key '" + k + "'";
   const toml::node* n = table_ ? table_->get(key) : nullptr;
   std::ostringstream s;
   s << ctx_->file;

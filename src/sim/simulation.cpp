@@ -62,25 +62,24 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
     wh(k) = WallMaterial{c.walls[k].no_slip ? WallSlip::NoSlip : WallSlip::FreeSlip, c.walls[k].fluid};
   Kokkos::deep_copy(walls_, wh);
 
-  // Domain and cells: at least one support radius wide.
-  for (int a = 0; a < D; ++a) {
-    const double len = c.domain_max[a] - c.domain_min[a];
-    grid_.lo[a] = Real(c.domain_min[a]);
-    grid_.length[a] = Real(len);
-    grid_.periodic[a] = c.periodic[a] ? 1 : 0;
+  // Domain and cells.
+  {
+    double lo[D], hi[D];
+    bool per[D];
+    for (int a = 0; a < D; ++a) {
+      lo[a] = c.domain_min[a];
+      hi[a] = c.domain_max[a];
+      per[a] = c.periodic[a];
+    }
+    grid_ = make_cell_grid<D>(lo, hi, per, support);
     const int reach = CellGrid<D>::reach;
-    grid_.nc[a] = std::max(1, int(std::floor(len / (support / reach))));
-    grid_.inv_cell[a] = Real(grid_.nc[a] / len);
-    if (c.periodic[a] && grid_.nc[a] < 2 * reach + 1)
-      throw InputError(c.file + ": [domain] periodic axis " + std::to_string(a) + " must be at least " +
-                       std::to_string((2 * reach + 1) * support / reach) + " m long (" +
-                       std::to_string(2 * reach + 1) + " cells of support/" + std::to_string(reach) + ")");
+    for (int a = 0; a < D; ++a)
+      if (per[a] && grid_.nc[a] < 2 * reach + 1)
+        throw InputError(c.file + ": [domain] periodic axis " + std::to_string(a) + " must be at least " +
+                         std::to_string((2 * reach + 1) * support / reach) + " m long for this h");
+    if (grid_.ncells < 0 || grid_.ncells > 200000000)
+      throw InputError(c.file + ": [domain] is too large for dp (over 2e8 cells): shrink it or raise dp");
   }
-  double ncells = 1;
-  for (int a = 0; a < D; ++a) ncells *= grid_.nc[a];
-  if (ncells > 2e8) throw InputError(c.file + ": [domain] is too large for dp (over 2e8 cells)");
-  grid_.ncells = int(ncells);
-  grid_.support2 = Real(support * support);
 
   // Particles: walls first, then fluid.
   int n_wall = 0;

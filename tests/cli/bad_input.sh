@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Bad input gets a non-zero exit and a message naming what is wrong; never a crash, never a
+# half-written output file. Usage: bad_input.sh GEOSPH SOURCE_DIR WORK_DIR
+set -u
+geosph=$(cd "$(dirname "$1")" && pwd)/$(basename "$1") src=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+cd "$src" || exit 1
+failures=0 passed=0
+
+expect_failure() {  # expect_failure NAME REGEX ARGS...
+  local name=$1 regex=$2
+  shift 2
+  local err rc
+  err=$("$geosph" "$@" 2>&1 >/dev/null)
+  rc=$?
+  if [ "$rc" -eq 0 ] || [ "$rc" -ge 128 ]; then
+    echo "FAIL $name: exit status $rc (want a clean non-zero exit)"; failures=$((failures + 1)); return
+  fi
+  if ! tr "\n" " " <<<"$err" | grep -Eq -- "$regex"; then
+    echo "FAIL $name: message does not match /$regex/:"; echo "  $err"; failures=$((failures + 1)); return
+  fi
+  echo "ok   $name: $err" | head -n 1
+  passed=$((passed + 1))
+}
+
+still=cases/still_water_2d.toml
+expect_failure malformed_toml 'tests/cli/bad/malformed.toml:3:[0-9]+: malformed TOML' \
+  run tests/cli/bad/malformed.toml --out "$work/a"
+expect_failure unknown_key "tests/cli/bad/unknown_key.toml:14: key 'sph.alfa' is unknown; valid keys in \[sph\]: .*alpha" \
+  run tests/cli/bad/unknown_key.toml --out "$work/a"
+expect_failure unknown_override "--set sph.alfa: key 'sph.alfa' is unknown" run $still --set sph.alfa=0.2 --out "$work/a"
+expect_failure negative_dp "key 'dp' the particle spacing must be > 0" run $still --set dp=-0.01 --out "$work/a"
+expect_failure zero_dp "key 'dp' the particle spacing must be > 0" check $still --set dp=0
+expect_failure missing_file "does/not/exist.toml: cannot open case file" run does/not/exist.toml
+expect_failure empty_fluid "region \[geometry.water\] holds no particles" \
+  run $still --set 'geometry.water.max=[0.005, 0.005]' --out "$work/a"
+expect_failure bad_expression "geometry.water.max.*unknown name 'W'" run $still --set 'geometry.water.max=["W", "H"]' --out "$work/a"
+expect_failure missing_restart "nope.h5: snapshot file not found" run $still --restart "$work/nope.h5" --out "$work/a"
+expect_failure bad_option "unknown option '--threads'" run $still --threads 2
+# An unstable time step: the run stops at the first bad particle and names a good snapshot.
+expect_failure nan_mid_run "step [0-9]+ \(t = .*\): fluid particle [0-9]+ went bad.*Last good snapshot: .*particles_[0-9]{6}\.h5" \
+  run $still --set sph.cfl=6 --set time.end=0.5 --set time.output_every=0.005 --out "$work/nan"
+last=$("$geosph" run $still --set sph.cfl=6 --set time.end=0.5 --set time.output_every=0.005 \
+       --out "$work/nan" 2>&1 | sed -n 's/.*Last good snapshot: //p')
+if [ -n "$last" ] && [ -f "$last" ]; then echo "ok   last good snapshot exists: $last"; passed=$((passed + 1))
+else echo "FAIL the last good snapshot '$last' does not exist"; failures=$((failures + 1)); fi
+if ls "$work"/nan/*.tmp.* >/dev/null 2>&1; then
+  echo "FAIL half-written files left behind: $(ls "$work"/nan/*.tmp.*)"; failures=$((failures + 1))
+else echo "ok   no half-written files"; passed=$((passed + 1)); fi
+
+echo "$passed passed, $failures failed"
+[ "$failures" -eq 0 ]

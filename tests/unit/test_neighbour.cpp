@@ -1,0 +1,106 @@
+// The cell list finds exactly the neighbours an O(N^2) search finds, with and without periodic
+// axes, in 2D and 3D, and visits them in a thread-independent order (ascending inside a cell).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "neighbour/cell_grid.hpp"
+
+namespace geosph {
+namespace {
+
+// Device side (a free function: no device lambdas inside TEST bodies).
+template <int D>
+void gather_neighbours(const CellGrid<D>& g, const VectorView<D>& x, int n, int cap,
+                       const Kokkos::View<int**>& list, const IntView& count) {
+  Kokkos::parallel_for(
+      "geosph::test::gather", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int i) {
+        int k = 0;
+        g.for_each_neighbour(x, load<D>(x, i), i, [&](int j, const Vec<D>&, Real) {
+          if (k < cap) list(i, k) = j;
+          ++k;
+        });
+        count(i) = k;
+      });
+}
+
+template <int D>
+void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned seed) {
+  const int n = D == 2 ? 1500 : 2500;
+  const double support = 0.1;
+  double lo[D], hi[D];
+  bool per[D];
+  for (int a = 0; a < D; ++a) {
+    lo[a] = -0.3;
+    hi[a] = 0.45 + 0.05 * a;  // not a multiple of the cell size
+    per[a] = periodic_all || (periodic_axis0 && a == 0);
+  }
+  CellGrid<D> g = make_cell_grid<D>(lo, hi, per, support);
+  VectorView<D> x("x", n);
+  auto xh = Kokkos::create_mirror_view(x);
+  std::mt19937 rng(seed);
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < D; ++a)
+      xh(i, a) = Real(std::uniform_real_distribution<double>(lo[a], hi[a])(rng));
+  Kokkos::deep_copy(x, xh);
+  build_cell_list(g, x, n);
+
+  const int cap = 256;
+  Kokkos::View<int**> list("list", n, cap);
+  IntView count("count", n);
+  gather_neighbours(g, x, n, cap, list, count);
+  auto lh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list);
+  auto ch = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), count);
+
+  long pairs = 0;
+  for (int i = 0; i < n; ++i) {
+    std::vector<int> expect;
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      double r2 = 0;
+      for (int a = 0; a < D; ++a) {
+        double d = double(xh(i, a)) - double(xh(j, a));
+        const double L = hi[a] - lo[a];
+        if (per[a]) d -= L * std::round(d / L);
+        r2 += d * d;
+      }
+      if (r2 < support * support) expect.push_back(j);
+    }
+    ASSERT_LE(ch(i), cap);
+    std::vector<int> got(&lh(i, 0), &lh(i, 0) + ch(i));
+    std::vector<int> sorted_got = got;
+    std::sort(sorted_got.begin(), sorted_got.end());
+    ASSERT_EQ(sorted_got, expect) << "particle " << i;
+    pairs += long(expect.size());
+  }
+  EXPECT_GT(pairs, 10L * n) << "test too sparse to mean anything";
+}
+
+TEST(Neighbour, MatchesBruteForce2D) { check_against_brute_force<2>(false, false, 1); }
+TEST(Neighbour, MatchesBruteForce2DPeriodicX) { check_against_brute_force<2>(true, false, 2); }
+TEST(Neighbour, MatchesBruteForce2DPeriodicAll) { check_against_brute_force<2>(false, true, 3); }
+TEST(Neighbour, MatchesBruteForce3D) { check_against_brute_force<3>(false, false, 4); }
+TEST(Neighbour, MatchesBruteForce3DPeriodicAll) { check_against_brute_force<3>(false, true, 5); }
+
+// The counting sort lists indices by key, ascending inside a key (deterministic order).
+TEST(Neighbour, CountingSortIsStable) {
+  const int n = 5000, nbins = 37;
+  IntView keys("keys", n), order("order", n), offsets("offsets", nbins + 1), counts("counts", nbins);
+  auto kh = Kokkos::create_mirror_view(keys);
+  std::mt19937 rng(7);
+  for (int i = 0; i < n; ++i) kh(i) = int(rng() % nbins);
+  Kokkos::deep_copy(keys, kh);
+  counting_sort(keys, n, nbins, offsets, order, counts);
+  auto oh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), order);
+  auto fh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), offsets);
+  std::vector<int> expect(n);
+  for (int i = 0; i < n; ++i) expect[i] = i;
+  std::stable_sort(expect.begin(), expect.end(), [&](int a, int b) { return kh(a) < kh(b); });
+  for (int k = 0; k < n; ++k) ASSERT_EQ(oh(k), expect[k]) << "slot " << k;
+  EXPECT_EQ(fh(nbins), n);
+}
+
+}  // namespace
+}  // namespace geosph
