@@ -59,6 +59,7 @@ void fill_region(const Case& c, const RegionSpec& r, int index, int layers_defau
     const int L = r.layers > 0 ? r.layers : layers_default;
     std::vector<double> lo = r.min, hi = r.max;
     for (int a = 0; a < dim; ++a) {
+      if (c.periodic[a]) continue;  // no walls across a periodic axis: the flow wraps there
       lo[a] -= L * dp;
       if (!(r.open_top && a == dim - 1)) hi[a] += L * dp;
     }
@@ -68,7 +69,8 @@ void fill_region(const Case& c, const RegionSpec& r, int index, int layers_defau
       in_hi[a] = r.min[a] + std::floor((r.max[a] - r.min[a]) / dp + 1e-9) * dp;
     lattice(lo, hi, dp, dim, [&](const std::array<double, 3>& p) {
       bool interior = true;
-      for (int a = 0; a < dim; ++a) interior = interior && p[a] > r.min[a] && p[a] < in_hi[a];
+      for (int a = 0; a < dim; ++a)
+        if (!c.periodic[a]) interior = interior && p[a] > r.min[a] && p[a] < in_hi[a];
       if (!interior) add(p);
     });
   }

@@ -1,7 +1,7 @@
 // Turns the case's regions into particles on a lattice of spacing dp (host side, once).
 // Boxes and polygons are filled at min + (i + 1/2) dp; a tank puts `layers` of wall particles
 // outside its interior box, so the wall surface is the interior boundary and the first fluid
-// and wall particles sit dp/2 on either side of it.
+// and wall particles sit dp/2 on either side of it. A tank has no walls across periodic axes.
 #pragma once
 #include <vector>
 
