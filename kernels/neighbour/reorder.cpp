@@ -1,7 +1,7 @@
 #include "neighbour/reorder.hpp"
 
 namespace geosph {
-namespace {
+namespace detail {  // named, not anonymous: nvcc rejects device lambdas in internal-linkage functions
 
 template <class V>
 void permute(V& field, const IntView& order, int n) {
@@ -20,7 +20,7 @@ void permute(V& field, const IntView& order, int n) {
   field = out;
 }
 
-}  // namespace
+}  // namespace detail
 
 template <int D>
 void reorder_by_cell(Particles<D>& P, CellGrid<D>& grid) {
@@ -34,16 +34,16 @@ void reorder_by_cell(Particles<D>& P, CellGrid<D>& grid) {
       "geosph::neighbour::reorder_keys", Kokkos::RangePolicy<>(0, n),
       KOKKOS_LAMBDA(int i) { keys(i) = (kind(i) == int(Kind::Wall) ? 0 : nc) + cell_of(i); });
   counting_sort(keys, n, 2 * nc, offsets, order, counts);
-  permute(P.x, order, n);
-  permute(P.v, order, n);
-  permute(P.a, order, n);
-  permute(P.vg, order, n);
-  permute(P.m, order, n);
-  permute(P.rho, order, n);
-  permute(P.drho, order, n);
-  permute(P.p, order, n);
-  permute(P.mat, order, n);
-  permute(P.kind, order, n);
+  detail::permute(P.x, order, n);
+  detail::permute(P.v, order, n);
+  detail::permute(P.a, order, n);
+  detail::permute(P.vg, order, n);
+  detail::permute(P.m, order, n);
+  detail::permute(P.rho, order, n);
+  detail::permute(P.drho, order, n);
+  detail::permute(P.p, order, n);
+  detail::permute(P.mat, order, n);
+  detail::permute(P.kind, order, n);
 }
 
 template void reorder_by_cell<2>(Particles<2>&, CellGrid<2>&);

@@ -53,8 +53,10 @@ template <int D>
 void compute_fluid_rates(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids,
                          const SphParams<D>& prm) {
   if (P.fluid_end() <= P.fluid_begin()) return;
+  // Dynamic schedule: work per particle varies (free surface, walls); results do not depend on it
+  // because each particle writes only itself.
   Kokkos::parallel_for("geosph::sph::fluid_rates",
-                       Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()),
+                       Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.fluid_begin(), P.fluid_end()),
                        FluidRates<D>{P, grid, fluids, prm});
 }
 

@@ -183,8 +183,10 @@ void Simulation<D>::advance(double dt) {
 template <int D>
 double Simulation<D>::next_dt() const {
   const double h = prm_.kernel.h;
-  double dt = case_.cfl * h / (c_max_ + scan_.v_max);
-  if (scan_.a_max > 0) dt = std::min(dt, case_.cfl * std::sqrt(h / scan_.a_max));
+  double dt = case_.cfl * h / (c_max_ + scan_.v_max);                    // acoustic CFL
+  if (scan_.a_max > 0) dt = std::min(dt, case_.cfl * std::sqrt(h / scan_.a_max));  // force
+  // viscous: 0.125 h^2 / nu with the artificial viscosity's nu = alpha h c0 / (2 (D + 2))
+  if (case_.alpha > 0) dt = std::min(dt, 0.125 * h * h / (case_.alpha * h * c_max_ / (2 * (D + 2))));
   if (case_.dt_max > 0) dt = std::min(dt, case_.dt_max);
   return dt;
 }

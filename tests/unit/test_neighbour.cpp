@@ -9,7 +9,7 @@
 #include "neighbour/cell_grid.hpp"
 
 namespace geosph {
-namespace {
+namespace test {  // named: nvcc rejects device lambdas in internal-linkage functions
 
 // Device side (a free function: no device lambdas inside TEST bodies).
 template <int D>
@@ -25,6 +25,9 @@ void gather_neighbours(const CellGrid<D>& g, const VectorView<D>& x, int n, int 
         count(i) = k;
       });
 }
+
+}  // namespace test
+namespace {
 
 template <int D>
 void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned seed) {
@@ -50,7 +53,7 @@ void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned 
   const int cap = 256;
   Kokkos::View<int**> list("list", n, cap);
   IntView count("count", n);
-  gather_neighbours(g, x, n, cap, list, count);
+  test::gather_neighbours(g, x, n, cap, list, count);
   auto lh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list);
   auto ch = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), count);
 
