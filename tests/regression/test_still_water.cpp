@@ -38,7 +38,7 @@ TEST(StillWater, HydrostaticPressureAfterSettling) {
   for (std::size_t i = 0; i < last.size(); ++i) {
     if (last.kind[i] != 1) continue;
     const double z = last.x[3 * i + 1];
-    vmax = std::max(vmax, std::hypot(last.v[3 * i], last.v[3 * i + 1]));
+    vmax = std::max(vmax, std::hypot(double(last.v[3 * i]), double(last.v[3 * i + 1])));
     const int row = int(std::floor(z / dp));
     rows[row].first += last.p[i];
     rows[row].second += 1;

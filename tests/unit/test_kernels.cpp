@@ -68,9 +68,11 @@ TEST(Kernels, DerivativeMatchesFiniteDifference) {
   for (KernelType t : {KernelType::WendlandC2, KernelType::CubicSpline}) {
     const SmoothingKernel<3> k = SmoothingKernel<3>::make(t, Real(0.7));
     for (double r = 0.05; r < 1.4; r += 0.05) {
-      const double e = 1e-6;
+      // step and tolerance follow the precision (GEOSPH_REAL=float builds run this too)
+      const bool dbl = sizeof(Real) == 8;
+      const double e = dbl ? 1e-6 : 1e-2, tol = (dbl ? 1e-6 : 2e-3) * std::fabs(k.W(Real(0)));
       const double fd = (k.W(Real(r + e)) - k.W(Real(r - e))) / (2 * e);
-      EXPECT_NEAR(k.dWdr_over_r(Real(r)) * r, fd, 1e-6 * std::fabs(k.W(Real(0))) + 1e-9) << r;
+      EXPECT_NEAR(k.dWdr_over_r(Real(r)) * r, fd, tol) << r;
     }
     EXPECT_EQ(k.W(Real(1.4)), Real(0));
   }
