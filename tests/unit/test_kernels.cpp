@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "core/smoothing_kernel.hpp"
 #include "sph/tait_eos.hpp"
@@ -84,10 +85,14 @@ TEST(Kernels, TaitRoundTrip) {
     const FluidMaterial f{Real(rho0), Real(c0), Real(gamma), Real(c0 * c0 * rho0 / gamma), gi};
     for (double p : {-1e4, 0.0, 1.0, 1e3, 5e4}) {
       const double rho = tait_density(f, Real(p));
-      EXPECT_NEAR(tait_pressure(f, Real(rho)), p, 1e-9 * (1e4 + std::fabs(p))) << "gamma " << gamma;
+      // rounding of rho is amplified by dp/drho / (rho0 / rho) ~ gamma B: tolerance in machine epsilons
+      const double eps = std::numeric_limits<Real>::epsilon();
+      EXPECT_NEAR(tait_pressure(f, Real(rho)), p, 20 * eps * (gamma * double(f.B) + std::fabs(p)))
+          << "gamma " << gamma;
     }
+    const double eps = std::numeric_limits<Real>::epsilon();
     EXPECT_NEAR(tait_pressure(f, Real(1.01 * rho0)),
-                c0 * c0 * rho0 / gamma * (std::pow(1.01, gamma) - 1), 1e-8);
+                c0 * c0 * rho0 / gamma * (std::pow(1.01, gamma) - 1), 20 * eps * gamma * double(f.B));
   }
 }
 
