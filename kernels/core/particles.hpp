@@ -4,6 +4,9 @@
 #pragma once
 #include <Kokkos_Core.hpp>
 
+#include <string>
+#include <type_traits>
+
 #include "core/real.hpp"
 
 namespace geosph {
@@ -36,38 +39,35 @@ struct Particles {
   int fluid_begin() const { return n_wall; }
   int fluid_end() const { return n; }
 
-  // Grow all fields to hold at least `cap` particles, keeping the first n.
-  void reserve(int cap) {
-    if (cap <= capacity()) return;
-    Kokkos::resize(x, cap);
-    Kokkos::resize(v, cap);
-    Kokkos::resize(a, cap);
-    Kokkos::resize(vg, cap);
-    Kokkos::resize(x0, cap);
-    Kokkos::resize(v0, cap);
-    Kokkos::resize(rho0, cap);
-    Kokkos::resize(m, cap);
-    Kokkos::resize(rho, cap);
-    Kokkos::resize(drho, cap);
-    Kokkos::resize(p, cap);
-    Kokkos::resize(mat, cap);
-    Kokkos::resize(kind, cap);
+  // Calls f(name, view) for every field: one list for allocation, growth and reordering.
+  template <class F>
+  void for_each_field(F&& f) {
+    f("x", x);
+    f("v", v);
+    f("a", a);
+    f("vg", vg);
+    f("x0", x0);
+    f("v0", v0);
+    f("rho0", rho0);
+    f("m", m);
+    f("rho", rho);
+    f("drho", drho);
+    f("p", p);
+    f("mat", mat);
+    f("kind", kind);
   }
 
   void allocate(int cap) {
-    x = VectorView<D>("geosph::x", cap);
-    v = VectorView<D>("geosph::v", cap);
-    a = VectorView<D>("geosph::a", cap);
-    vg = VectorView<D>("geosph::vg", cap);
-    x0 = VectorView<D>("geosph::x0", cap);
-    v0 = VectorView<D>("geosph::v0", cap);
-    rho0 = ScalarView("geosph::rho0", cap);
-    m = ScalarView("geosph::m", cap);
-    rho = ScalarView("geosph::rho", cap);
-    drho = ScalarView("geosph::drho", cap);
-    p = ScalarView("geosph::p", cap);
-    mat = IntView("geosph::mat", cap);
-    kind = IntView("geosph::kind", cap);
+    for_each_field([cap](const char* name, auto& view) {
+      using V = std::decay_t<decltype(view)>;
+      view = V(std::string("geosph::") + name, cap);
+    });
+  }
+
+  // Grow all fields to hold at least `cap` particles, keeping the first n.
+  void reserve(int cap) {
+    if (cap <= capacity()) return;
+    for_each_field([cap](const char*, auto& view) { Kokkos::resize(view, cap); });
   }
 };
 

@@ -3,32 +3,34 @@
 #include <climits>
 
 namespace geosph {
+namespace detail {
+
+template <int D>
+Real max_squared_norm(const char* label, const VectorView<D>& w, const Kokkos::RangePolicy<>& range) {
+  Real best = 0;
+  Kokkos::parallel_reduce(
+      label, range,
+      KOKKOS_LAMBDA(int i, Real& m) {
+        Real s2 = 0;
+        for (int d = 0; d < D; ++d) s2 += w(i, d) * w(i, d);
+        if (s2 > m) m = s2;
+      },
+      Kokkos::Max<Real>(best));
+  return best;
+}
+
+}  // namespace detail
 
 template <int D>
 StepScan scan_fluid(const Particles<D>& P, const CellGrid<D>& grid) {
   StepScan s;
   if (P.fluid_end() <= P.fluid_begin()) return s;
   auto x = P.x, v = P.v, a = P.a;
-  auto rho = P.rho;
+  auto rho = P.rho;  // used by the first-bad scan
   const CellGrid<D> g = grid;
   const Kokkos::RangePolicy<> range(P.fluid_begin(), P.fluid_end());
-  Real v2 = 0, a2 = 0;
-  Kokkos::parallel_reduce(
-      "geosph::diagnostics::max_speed", range,
-      KOKKOS_LAMBDA(int i, Real& m) {
-        Real s2 = 0;
-        for (int d = 0; d < D; ++d) s2 += v(i, d) * v(i, d);
-        if (s2 > m) m = s2;
-      },
-      Kokkos::Max<Real>(v2));
-  Kokkos::parallel_reduce(
-      "geosph::diagnostics::max_acceleration", range,
-      KOKKOS_LAMBDA(int i, Real& m) {
-        Real s2 = 0;
-        for (int d = 0; d < D; ++d) s2 += a(i, d) * a(i, d);
-        if (s2 > m) m = s2;
-      },
-      Kokkos::Max<Real>(a2));
+  const Real v2 = detail::max_squared_norm<D>("geosph::diagnostics::max_speed", P.v, range);
+  const Real a2 = detail::max_squared_norm<D>("geosph::diagnostics::max_acceleration", P.a, range);
   int bad = INT_MAX;
   Kokkos::parallel_reduce(
       "geosph::diagnostics::first_bad", range,

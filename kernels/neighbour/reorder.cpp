@@ -34,16 +34,7 @@ void reorder_by_cell(Particles<D>& P, CellGrid<D>& grid) {
       "geosph::neighbour::reorder_keys", Kokkos::RangePolicy<>(0, n),
       KOKKOS_LAMBDA(int i) { keys(i) = (kind(i) == int(Kind::Wall) ? 0 : nc) + cell_of(i); });
   counting_sort(keys, n, 2 * nc, offsets, order, counts);
-  detail::permute(P.x, order, n);
-  detail::permute(P.v, order, n);
-  detail::permute(P.a, order, n);
-  detail::permute(P.vg, order, n);
-  detail::permute(P.m, order, n);
-  detail::permute(P.rho, order, n);
-  detail::permute(P.drho, order, n);
-  detail::permute(P.p, order, n);
-  detail::permute(P.mat, order, n);
-  detail::permute(P.kind, order, n);
+  P.for_each_field([&](const char*, auto& view) { detail::permute(view, order, n); });
 }
 
 template void reorder_by_cell<2>(Particles<2>&, CellGrid<2>&);

@@ -241,6 +241,37 @@ double Simulation<D>::total_mass() const {
   return sum;
 }
 
+namespace {
+
+// Device field <-> snapshot vector (vectors as N x 3, z = 0 in 2D).
+template <int D>
+void to_host(const VectorView<D>& v, int n, std::vector<Real>& out) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  out.assign(3 * std::size_t(n), Real(0));
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < D; ++d) out[3 * i + d] = h(i, d);
+}
+template <class T>
+void to_host(const Kokkos::View<T*>& v, int n, std::vector<T>& out) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  out.assign(h.data(), h.data() + n);
+}
+template <int D>
+void from_host(const std::vector<Real>& in, int n, const VectorView<D>& v) {
+  auto h = Kokkos::create_mirror_view(v);
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < D; ++d) h(i, d) = in[3 * i + d];
+  Kokkos::deep_copy(v, h);
+}
+template <class T>
+void from_host(const std::vector<T>& in, int n, const Kokkos::View<T*>& v) {
+  auto h = Kokkos::create_mirror_view(v);
+  for (int i = 0; i < n; ++i) h(i) = in[i];
+  Kokkos::deep_copy(v, h);
+}
+
+}  // namespace
+
 template <int D>
 SnapshotData Simulation<D>::capture(int index) const {
   SnapshotData s;
@@ -249,31 +280,15 @@ SnapshotData Simulation<D>::capture(int index) const {
   s.step = step_;
   s.index = index;
   const int n = P_.n;
-  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.x);
-  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.v);
-  auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.a);
-  auto m = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.m);
-  auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.rho);
-  auto drho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.drho);
-  auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.p);
-  auto mat = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.mat);
-  auto kind = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.kind);
-  s.x.assign(3 * n, 0);
-  s.v.assign(3 * n, 0);
-  s.a.assign(3 * n, 0);
-  for (int i = 0; i < n; ++i) {
-    for (int d = 0; d < D; ++d) {
-      s.x[3 * i + d] = x(i, d);
-      s.v[3 * i + d] = v(i, d);
-      s.a[3 * i + d] = a(i, d);
-    }
-    s.m.push_back(m(i));
-    s.rho.push_back(rho(i));
-    s.drho.push_back(drho(i));
-    s.p.push_back(p(i));
-    s.material.push_back(mat(i));
-    s.kind.push_back(kind(i));
-  }
+  to_host<D>(P_.x, n, s.x);
+  to_host<D>(P_.v, n, s.v);
+  to_host<D>(P_.a, n, s.a);
+  to_host(P_.m, n, s.m);
+  to_host(P_.rho, n, s.rho);
+  to_host(P_.drho, n, s.drho);
+  to_host(P_.p, n, s.p);
+  to_host(P_.mat, n, s.material);
+  to_host(P_.kind, n, s.kind);
   return s;
 }
 
@@ -286,40 +301,18 @@ void Simulation<D>::restore(const SnapshotData& s) {
     throw InputError("snapshot holds " + std::to_string(s.size()) + " particles but the case makes " +
                      std::to_string(P_.n) + " (same case, same dp?)");
   const int n = P_.n;
-  auto x = Kokkos::create_mirror_view(P_.x);
-  auto v = Kokkos::create_mirror_view(P_.v);
-  auto a = Kokkos::create_mirror_view(P_.a);
-  auto m = Kokkos::create_mirror_view(P_.m);
-  auto rho = Kokkos::create_mirror_view(P_.rho);
-  auto drho = Kokkos::create_mirror_view(P_.drho);
-  auto p = Kokkos::create_mirror_view(P_.p);
-  auto mat = Kokkos::create_mirror_view(P_.mat);
-  auto kind = Kokkos::create_mirror_view(P_.kind);
   int n_wall = 0;
-  for (int i = 0; i < n; ++i) {
-    for (int d = 0; d < D; ++d) {
-      x(i, d) = s.x[3 * i + d];
-      v(i, d) = s.v[3 * i + d];
-      a(i, d) = s.a[3 * i + d];
-    }
-    m(i) = s.m[i];
-    rho(i) = s.rho[i];
-    drho(i) = s.drho[i];
-    p(i) = s.p[i];
-    mat(i) = s.material[i];
-    kind(i) = s.kind[i];
-    n_wall += s.kind[i] == int(Kind::Wall);
-  }
+  for (int i = 0; i < n; ++i) n_wall += s.kind[i] == int(Kind::Wall);
   if (n_wall != P_.n_wall) throw InputError("snapshot's wall particle count differs from the case's");
-  Kokkos::deep_copy(P_.x, x);
-  Kokkos::deep_copy(P_.v, v);
-  Kokkos::deep_copy(P_.a, a);
-  Kokkos::deep_copy(P_.m, m);
-  Kokkos::deep_copy(P_.rho, rho);
-  Kokkos::deep_copy(P_.drho, drho);
-  Kokkos::deep_copy(P_.p, p);
-  Kokkos::deep_copy(P_.mat, mat);
-  Kokkos::deep_copy(P_.kind, kind);
+  from_host<D>(s.x, n, P_.x);
+  from_host<D>(s.v, n, P_.v);
+  from_host<D>(s.a, n, P_.a);
+  from_host(s.m, n, P_.m);
+  from_host(s.rho, n, P_.rho);
+  from_host(s.drho, n, P_.drho);
+  from_host(s.p, n, P_.p);
+  from_host(s.material, n, P_.mat);
+  from_host(s.kind, n, P_.kind);
   time_ = s.time;
   step_ = s.step;
   // Wall state and the cell list for probes; the stored forces are kept.
