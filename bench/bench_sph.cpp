@@ -18,7 +18,7 @@ double fluid_interactions(Simulation<D>& sim) {
   Kokkos::parallel_reduce(
       "geosph::bench::count_pairs", Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()),
       KOKKOS_LAMBDA(int i, long long& s) {
-        g.for_each_neighbour(P.x, load<D>(P.x, i), i, [&](int, const Vec<D>&, Real) { ++s; });
+        g.for_each_neighbour(load<D>(P.x, i), i, [&](int, const Vec<D>&, Real) { ++s; });
       },
       total);
   return double(total);
@@ -118,4 +118,19 @@ void BM_StepScan(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_PredictCorrect, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_StepScan, 2) GEOSPH_SIZES_2D;
+}  // namespace geosph::bench
+
+namespace geosph::bench {
+// The neighbour loop alone (distance checks, no physics): how much of the force loop is search.
+template <int D>
+void BM_NeighbourLoopOnly(benchmark::State& state) {
+  auto sim = dam_break<D>(int(state.range(0)));
+  double pairs = 0;
+  for (auto _ : state) pairs = fluid_interactions(*sim);
+  state.SetItemsProcessed(state.iterations() * (sim->particles() - sim->walls()));
+  state.counters["interactions/s"] =
+      benchmark::Counter(pairs * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK_TEMPLATE(BM_NeighbourLoopOnly, 2) GEOSPH_SIZES_2D;
+BENCHMARK_TEMPLATE(BM_NeighbourLoopOnly, 3) GEOSPH_SIZES_3D;
 }  // namespace geosph::bench

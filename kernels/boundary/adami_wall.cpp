@@ -19,7 +19,7 @@ struct AdamiWall {
     const FluidMaterial f = fluids(wm.fluid);
     Real sumW = 0, sumPW = 0;
     Vec<D> sumRhoRW = Vec<D>::zero(), sumVW = Vec<D>::zero();
-    grid.for_each_neighbour(P.x, x_w, w, [&](int j, const Vec<D>& r_wj, Real r) GEOSPH_INLINE_LAMBDA {
+    grid.for_each_neighbour(x_w, w, [&](int j, const Vec<D>& r_wj, Real r) GEOSPH_INLINE_LAMBDA {
       if (P.kind(j) != int(Kind::Fluid)) return;
       const Real W = prm.kernel.W(r);
       sumW += W;

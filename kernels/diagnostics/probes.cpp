@@ -15,7 +15,7 @@ void probe_pressure(const Particles<D>& P, const CellGrid<D>& grid, const Smooth
       "geosph::diagnostics::probe_pressure", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int k) {
         const Vec<D> xk = load<D>(points, k);
         Real num = 0, den = 0;
-        g.for_each_neighbour(Pc.x, xk, -1, [&](int j, const Vec<D>&, Real r) {
+        g.for_each_neighbour(xk, -1, [&](int j, const Vec<D>&, Real r) {
           if (Pc.kind(j) != int(Kind::Fluid)) return;
           const Real wv = W.W(r) * Pc.m(j) / Pc.rho(j);
           num += Pc.p(j) * wv;

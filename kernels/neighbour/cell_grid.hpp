@@ -7,6 +7,8 @@
 //
 // The neighbour loop is written once here: callers pass a "pair law" callable
 // f(j, r_ij, r) with r_ij = x_i - x_j (minimum image on periodic axes), 0 < r < support.
+// The loop reads the grid's own copy of the positions (xs, in cell order, taken when the list
+// was built), so call build_cell_list after particles move and before looping.
 #pragma once
 #include "core/compat.hpp"
 #include "core/particles.hpp"
@@ -28,6 +30,7 @@ struct CellGrid {
   IntView sorted;      // particle indices ordered by cell
   IntView cell_of;     // linear cell index of each particle
   IntView counts;      // scratch for the counting sort (ncells)
+  VectorView<D> xs;    // positions in `sorted` order: the distance test streams them contiguously
 
   KOKKOS_INLINE_FUNCTION int axis_cell(Real xa, int a) const {
     int c = int(math::floor((xa - lo[a]) * inv_cell[a]));
@@ -54,9 +57,8 @@ struct CellGrid {
   // Calls f(j, r_ij, r) for every particle j != self within the support of point xi.
   // Cells are support/reach wide; the (2 reach + 1) cells of a row along axis 0 are contiguous in
   // `sorted`, so each row is one range (two where a periodic axis 0 wraps).
-  template <class XView, class F>
-  KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbour(const XView& x, const Vec<D>& xi, int self,
-                                                 F&& f) const {
+  template <class F>
+  KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbour(const Vec<D>& xi, int self, F&& f) const {
     int ci[D];
     for (int a = 0; a < D; ++a) ci[a] = axis_cell(xi[a], a);
     int buf_j[buffer];
@@ -97,7 +99,7 @@ struct CellGrid {
           // close to a coin toss in a moving flow, and mispredicting it costs more than the test.
           const int j = sorted(s);
           Vec<D> rij;
-          for (int a = 0; a < D; ++a) rij[a] = xi[a] - x(j, a);
+          for (int a = 0; a < D; ++a) rij[a] = xi[a] - xs(s, a);
           minimum_image(rij);
           const Real r2 = dot(rij, rij);
           buf_j[nbuf] = j;

@@ -65,6 +65,7 @@ void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n) {
   if (int(grid.cell_of.extent(0)) < n) {
     grid.cell_of = IntView("geosph::cell_of", n);
     grid.sorted = IntView("geosph::sorted", n);
+    grid.xs = VectorView<D>("geosph::sorted_x", n);
   }
   if (int(grid.cell_start.extent(0)) != grid.ncells + 1) {
     grid.cell_start = IntView("geosph::cell_start", grid.ncells + 1);
@@ -76,6 +77,13 @@ void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n) {
       "geosph::neighbour::cell_of", Kokkos::RangePolicy<>(0, n),
       KOKKOS_LAMBDA(int i) { cell_of(i) = g.linear_cell(load<D>(x, i)); });
   counting_sort(cell_of, n, grid.ncells, grid.cell_start, grid.sorted, grid.counts);
+  auto sorted = grid.sorted;
+  auto xs = grid.xs;
+  Kokkos::parallel_for(
+      "geosph::neighbour::sorted_positions", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int s) {
+        const int j = sorted(s);
+        for (int a = 0; a < D; ++a) xs(s, a) = x(j, a);
+      });
 }
 
 template CellGrid<2> make_cell_grid<2>(const double*, const double*, const bool*, double);

@@ -24,7 +24,7 @@ struct FluidRates {
     const bool diffuse = prm.diffusion != DensityDiffusion::None;
     Real drho = 0;
     Vec<D> acc = prm.gravity;
-    grid.for_each_neighbour(P.x, x_i, i, [&](int j, const Vec<D>& r_ij, Real r) GEOSPH_INLINE_LAMBDA {
+    grid.for_each_neighbour(x_i, i, [&](int j, const Vec<D>& r_ij, Real r) GEOSPH_INLINE_LAMBDA {
       const Real F = prm.kernel.dWdr_over_r(r);
       const Vec<D> gradW = F * r_ij;
       const Real m_j = P.m(j), rho_j = P.rho(j), inv_rho_j = Real(1) / rho_j;

@@ -214,8 +214,11 @@ void Simulation<D>::check_state() {
 }
 
 template <int D>
-std::vector<double> Simulation<D>::probe_values() const {
-  if (probe_points_.extent(0) > 0) probe_pressure(P_, grid_, prm_.kernel, probe_points_, probe_out_);
+std::vector<double> Simulation<D>::probe_values() {
+  if (probe_points_.extent(0) > 0) {
+    build_cell_list(grid_, P_.x, P_.n);  // the last list was built at the predicted positions
+    probe_pressure(P_, grid_, prm_.kernel, probe_points_, probe_out_);
+  }
   auto ph = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), probe_out_);
   std::vector<double> out;
   int k = 0;

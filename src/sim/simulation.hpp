@@ -32,7 +32,7 @@ class Simulation {
   void advance(double dt);
 
   // Probe values, in the case's probe order.
-  std::vector<double> probe_values() const;
+  std::vector<double> probe_values();
 
   double time() const { return time_; }
   long step() const { return step_; }

@@ -18,7 +18,7 @@ void gather_neighbours(const CellGrid<D>& g, const VectorView<D>& x, int n, int 
   Kokkos::parallel_for(
       "geosph::test::gather", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int i) {
         int k = 0;
-        g.for_each_neighbour(x, load<D>(x, i), i, [&](int j, const Vec<D>&, Real) {
+        g.for_each_neighbour(load<D>(x, i), i, [&](int j, const Vec<D>&, Real) {
           if (k < cap) list(i, k) = j;
           ++k;
         });
