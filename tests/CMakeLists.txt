@@ -19,6 +19,7 @@ endfunction()
 geosph_gtest(unit_neighbour unit/test_neighbour.cpp)
 geosph_gtest(unit_kernels unit/test_kernels.cpp)
 geosph_gtest(unit_case unit/test_case.cpp)
+set_tests_properties(unit_neighbour unit_kernels unit_case PROPERTIES LABELS unit)
 geosph_gtest(regression_still_water regression/test_still_water.cpp)
 geosph_gtest(regression_dam_break regression/test_dam_break.cpp)
 geosph_gtest(regression_restart regression/test_restart.cpp)
@@ -35,4 +36,4 @@ add_test(NAME cli_interrupt
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh $<TARGET_FILE:geosph>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output/cli_interrupt)
 set_tests_properties(cli_bad_input cli_thread_determinism cli_interrupt PROPERTIES
-                     ENVIRONMENT "OMP_PROC_BIND=false")
+                     ENVIRONMENT "OMP_PROC_BIND=false" LABELS cli)

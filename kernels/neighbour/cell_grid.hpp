@@ -61,6 +61,11 @@ struct CellGrid {
   KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbour(const Vec<D>& xi, int self, F&& f) const {
     int ci[D];
     for (int a = 0; a < D; ++a) ci[a] = axis_cell(xi[a], a);
+#if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__) || defined(__SYCL_DEVICE_ONLY__)
+    constexpr int buffer = 1;   // GPUs: no local arrays (they spill); a warp diverges anyway
+#else
+    constexpr int buffer = 32;  // CPUs: filter candidates branch-free into this buffer
+#endif
     int buf_j[buffer];
     Real buf_r2[buffer];
     Real buf_r[buffer][D];
@@ -117,8 +122,6 @@ struct CellGrid {
   }
 
  private:
-  static constexpr int buffer = 32;
-
   template <class F>
   KOKKOS_FORCEINLINE_FUNCTION static void flush(const int* buf_j, const Real* buf_r2,
                                            const Real (*buf_r)[D], int nbuf, F& f) {

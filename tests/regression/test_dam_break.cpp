@@ -1,6 +1,6 @@
-// Dam break 2D (cases/dam_break_2d.toml at a/dp = 25) against Martin & Moyce (1952): the surge
-// front Z = x/a at the measured times T = t sqrt(2g/a) in [1, 3] within 10 %. The whole curve
-// is printed; README.md shows a finer run.
+// Dam break against Martin & Moyce (1952): the surge front Z = x/a at the measured times
+// T = t sqrt(2g/a) in [1, 3] within 10 %, in 2D (cases/dam_break_2d.toml, a/dp = 25) and in 3D
+// (cases/dam_break_3d.toml, a slab periodic across its depth, a/dp = 16). README.md shows finer runs.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,12 +30,13 @@ std::vector<Point> martin_moyce() {
   return pts;
 }
 
-TEST(DamBreak, SurgeFrontFollowsMartinMoyce) {
+void check_front(const std::string& case_name, const std::string& dp, double T_end) {
   const double a = 0.05715, g = 9.81, tscale = std::sqrt(a / (2 * g));
-  const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/dam_break_2d.toml",
-                           {"dp=a/25", "time.end=3.1*sqrt(a/(2*9.81))", "time.output_every=1"});
+  const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/" + case_name + ".toml",
+                           {"dp=" + dp, "time.end=" + std::to_string(T_end) + "*sqrt(a/(2*9.81))",
+                            "time.output_every=1"});
   RunOptions opt;
-  opt.out_dir = std::string(GEOSPH_TEST_OUTPUT) + "/dam_break";
+  opt.out_dir = std::string(GEOSPH_TEST_OUTPUT) + "/" + case_name;
   opt.quiet = true;
   const RunResult r = run_case(c, opt);
   ASSERT_EQ(r.probe_names.at(0), "front");
@@ -54,13 +55,16 @@ TEST(DamBreak, SurgeFrontFollowsMartinMoyce) {
         Z = ((1 - w) * r.probes[k - 1][1] + w * r.probes[k][1]) / a;
       }
     }
-    std::printf("T = %.3f  Martin & Moyce Z = %.3f  GeoSPH Z = %.3f  (%+.1f %%)\n", p.T, p.Z, Z,
-                100 * (Z - p.Z) / p.Z);
-    EXPECT_NEAR(Z, p.Z, 0.10 * p.Z) << "T = " << p.T;
+    std::printf("%s: T = %.3f  Martin & Moyce Z = %.3f  GeoSPH Z = %.3f  (%+.1f %%)\n",
+                case_name.c_str(), p.T, p.Z, Z, 100 * (Z - p.Z) / p.Z);
+    EXPECT_NEAR(Z, p.Z, 0.10 * p.Z) << case_name << ", T = " << p.T;
     ++compared;
   }
   EXPECT_EQ(compared, 3);
 }
+
+TEST(DamBreak, SurgeFrontFollowsMartinMoyce2D) { check_front("dam_break_2d", "a/25", 3.1); }
+TEST(DamBreak, SurgeFrontFollowsMartinMoyce3D) { check_front("dam_break_3d", "a/16", 2.6); }
 
 }  // namespace
 }  // namespace geosph
