@@ -4,7 +4,6 @@
 #pragma once
 #include <Kokkos_Core.hpp>
 
-#include <string>
 #include <type_traits>
 
 #include "core/real.hpp"
@@ -39,28 +38,28 @@ struct Particles {
   int fluid_begin() const { return n_wall; }
   int fluid_end() const { return n; }
 
-  // Calls f(name, view) for every field: one list for allocation, growth and reordering.
+  // Calls f(label, view) for every field: one list for allocation, growth and reordering.
   template <class F>
   void for_each_field(F&& f) {
-    f("x", x);
-    f("v", v);
-    f("a", a);
-    f("vg", vg);
-    f("x0", x0);
-    f("v0", v0);
-    f("rho0", rho0);
-    f("m", m);
-    f("rho", rho);
-    f("drho", drho);
-    f("p", p);
-    f("mat", mat);
-    f("kind", kind);
+    f("geosph::x", x);
+    f("geosph::v", v);
+    f("geosph::a", a);
+    f("geosph::vg", vg);
+    f("geosph::x0", x0);
+    f("geosph::v0", v0);
+    f("geosph::rho0", rho0);
+    f("geosph::m", m);
+    f("geosph::rho", rho);
+    f("geosph::drho", drho);
+    f("geosph::p", p);
+    f("geosph::mat", mat);
+    f("geosph::kind", kind);
   }
 
   void allocate(int cap) {
-    for_each_field([cap](const char* name, auto& view) {
+    for_each_field([cap](const char* label, auto& view) {
       using V = std::decay_t<decltype(view)>;
-      view = V(std::string("geosph::") + name, cap);
+      view = V(label, cap);
     });
   }
 
