@@ -57,7 +57,7 @@ struct Particles {
   }
 
   void allocate(int cap) {
-    for_each_field([cap](const char* label, auto& view) {
+    for_each_field([cap](const auto& label, auto& view) {  // label: a string literal
       using V = std::decay_t<decltype(view)>;
       view = V(label, cap);
     });
