@@ -158,6 +158,11 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
   double next_output = next_index * c.output_every;
   double next_probe = (std::floor(sim.time() / c.probe_every + 1e-9) + 1) * c.probe_every;
 
+  if (!opt.quiet)
+    std::cerr << "geosph: " << c.file << ": " << D << "D, " << sim.particles() << " particles (wall "
+              << sim.walls() << ", fluid " << sim.fluid() << "), h = " << sim.smoothing_length()
+              << " m, c0 = " << sim.sound_speed() << " m/s, " << backend_threads() << " "
+              << backend_name() << " thread(s); output in " << opt.out_dir << "\n";
   const bool tty = !opt.quiet && ::isatty(2);
   const double t_start = sim.time();
   const long step_start = sim.step();
