@@ -137,6 +137,24 @@ SnapshotData read_snapshot(const std::string& path) {
   return s;
 }
 
+bool read_snapshot_header(const std::string& path, double& time, std::size_t& particles) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  if (::access(path.c_str(), R_OK) != 0) return false;
+  hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) return false;
+  bool ok = read_attribute(file, "time", time, H5T_NATIVE_DOUBLE) &&
+            H5Lexists(file, "mass", H5P_DEFAULT) > 0;
+  if (ok) {
+    hid_t ds = H5Dopen2(file, "mass", H5P_DEFAULT);
+    hid_t space = H5Dget_space(ds);
+    particles = std::size_t(H5Sget_simple_extent_npoints(space));
+    H5Sclose(space);
+    H5Dclose(ds);
+  }
+  H5Fclose(file);
+  return ok;
+}
+
 void write_xdmf(const std::string& path, const std::vector<XdmfEntry>& entries) {
   const char* prec = std::is_same<Real, float>::value ? "4" : "8";
   std::ostringstream x;

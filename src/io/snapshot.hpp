@@ -24,6 +24,8 @@ struct SnapshotData {
 void write_snapshot(const std::string& path, const SnapshotData& s);
 // Throws InputError naming the file when it is missing or not a GeoSPH snapshot.
 SnapshotData read_snapshot(const std::string& path);
+// Only the time and the particle count (cheap: no datasets read). False if not a snapshot.
+bool read_snapshot_header(const std::string& path, double& time, std::size_t& particles);
 
 struct XdmfEntry {
   std::string file;  // relative to the xdmf

@@ -94,14 +94,10 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
     next_index = s.index + 1;
     r.probes = earlier_probes((out / "probes.csv").string(), r.probe_names.size() + 1, s.time);
     for (int k = 0; k <= s.index; ++k) {  // keep the index of snapshots already in this folder
-      const fs::path f = out / snapshot_name(k);
-      if (fs::exists(f)) {
-        try {
-          const SnapshotData old = read_snapshot(f.string());
-          if (old.time <= s.time) index.push_back({snapshot_name(k), old.time, old.size()});
-        } catch (const InputError&) {
-        }
-      }
+      double t = 0;
+      std::size_t count = 0;
+      if (read_snapshot_header((out / snapshot_name(k)).string(), t, count) && t <= s.time)
+        index.push_back({snapshot_name(k), t, count});
     }
   } else {
     for (const auto& e : fs::directory_iterator(out, ec)) {  // stale files of an earlier run
