@@ -50,10 +50,6 @@ void apply_override(toml::table& doc, const std::string& assignment, std::set<st
   from_cli.insert(key);
 }
 
-std::vector<double> vec_of(Section& s, const std::string& key, int dim) {
-  return s.numbers(key, dim);
-}
-
 void read_materials(Section& root, Case& c) {
   Section mats = root.table("materials");
   const std::vector<std::string> names = mats.subtable_names();
@@ -128,8 +124,8 @@ void read_geometry(Section& root, Case& c) {
     s.is_wall = (kind == "wall");
     s.material = material_index(r, c, s.is_wall);
     if (s.type == "box" || s.type == "tank") {
-      s.min = vec_of(r, "min", c.dimension);
-      s.max = vec_of(r, "max", c.dimension);
+      s.min = r.numbers("min", c.dimension);
+      s.max = r.numbers("max", c.dimension);
       for (int a = 0; a < c.dimension; ++a)
         if (!(s.max[a] > s.min[a])) r.fail("max", "must exceed min on every axis");
       if (s.type == "tank") {
@@ -165,7 +161,7 @@ void read_probes(Section& root, Case& c) {
     const std::string type = p.text("type");
     if (type == "pressure") {
       s.type = ProbeType::Pressure;
-      s.point = vec_of(p, "point", c.dimension);
+      s.point = p.numbers("point", c.dimension);
     } else if (type == "surface") {
       s.type = ProbeType::Surface;
       s.x = p.number("x");
@@ -253,8 +249,8 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   }
   {
     Section d = root.table("domain");
-    c.domain_min = vec_of(d, "min", dim);
-    c.domain_max = vec_of(d, "max", dim);
+    c.domain_min = d.numbers("min", dim);
+    c.domain_max = d.numbers("max", dim);
     for (int a = 0; a < dim; ++a)
       if (!(c.domain_max[a] > c.domain_min[a])) d.fail("max", "must exceed min on every axis");
     c.periodic = d.booleans("periodic", dim, std::vector<bool>(dim, false));

@@ -234,16 +234,6 @@ std::vector<double> Simulation<D>::probe_values() {
   return out;
 }
 
-template <int D>
-double Simulation<D>::total_mass() const {
-  double sum = 0;
-  auto m = P_.m;
-  Kokkos::parallel_reduce(
-      "geosph::diagnostics::mass", Kokkos::RangePolicy<>(P_.fluid_begin(), P_.fluid_end()),
-      KOKKOS_LAMBDA(int i, double& s) { s += m(i); }, sum);
-  return sum;
-}
-
 namespace {
 
 // Device field <-> snapshot vector (vectors as N x 3, z = 0 in 2D).

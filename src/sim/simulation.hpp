@@ -42,7 +42,6 @@ class Simulation {
   double smoothing_length() const { return prm_.kernel.h; }
   double sound_speed() const { return c_max_; }
   const StepScan& scan() const { return scan_; }
-  double total_mass() const;
   const Case& config() const { return case_; }
   // Speed of sound each fluid ended up with (given, or 10 x the expected maximum speed).
   const std::vector<double>& fluid_sound_speeds() const { return c0_; }
@@ -53,10 +52,10 @@ class Simulation {
   const SphParams<D>& sph_params() const { return prm_; }
   const FluidTable& fluid_table() const { return fluids_; }
   const WallTable& wall_table() const { return walls_; }
-  // Neighbour build, wall extrapolation and force evaluation on the current positions.
-  void evaluate_forces();
 
  private:
+  // Neighbour build, wall extrapolation and force evaluation on the current positions.
+  void evaluate_forces();
   void check_state();  // scan the fluid; throw RunError on the first bad particle
 
   Case case_;
