@@ -17,7 +17,7 @@ function(geosph_gtest name)
 endfunction()
 
 geosph_gtest(unit_neighbour unit/test_neighbour.cpp)
-geosph_gtest(unit_kernels unit/test_kernels.cpp)
+geosph_gtest(unit_kernels unit/test_kernels.cpp unit/test_particles.cpp)
 geosph_gtest(unit_case unit/test_case.cpp)
 geosph_gtest(unit_soil_kernels unit/test_soil_kernels.cpp unit/test_soil_rates.cpp)
 set_tests_properties(unit_neighbour unit_kernels unit_case unit_soil_kernels PROPERTIES LABELS unit)
