@@ -263,6 +263,20 @@ void from_host(const std::vector<T>& in, int n, const Kokkos::View<T*>& v) {
   Kokkos::deep_copy(v, h);
 }
 
+// The one list of what a snapshot holds: f(device field, snapshot vector) for each.
+template <class Parts, class Snap, class F>
+void for_each_snapshot_field(Parts& P, Snap& s, F&& f) {
+  f(P.x, s.x);
+  f(P.v, s.v);
+  f(P.a, s.a);
+  f(P.m, s.m);
+  f(P.rho, s.rho);
+  f(P.drho, s.drho);
+  f(P.p, s.p);
+  f(P.mat, s.material);
+  f(P.kind, s.kind);
+}
+
 }  // namespace
 
 template <int D>
@@ -273,15 +287,7 @@ SnapshotData Simulation<D>::capture(int index) const {
   s.step = step_;
   s.index = index;
   const int n = P_.n;
-  to_host<D>(P_.x, n, s.x);
-  to_host<D>(P_.v, n, s.v);
-  to_host<D>(P_.a, n, s.a);
-  to_host(P_.m, n, s.m);
-  to_host(P_.rho, n, s.rho);
-  to_host(P_.drho, n, s.drho);
-  to_host(P_.p, n, s.p);
-  to_host(P_.mat, n, s.material);
-  to_host(P_.kind, n, s.kind);
+  for_each_snapshot_field(P_, s, [n](const auto& view, auto& vec) { to_host(view, n, vec); });
   return s;
 }
 
@@ -297,15 +303,7 @@ void Simulation<D>::restore(const SnapshotData& s) {
   int n_wall = 0;
   for (int i = 0; i < n; ++i) n_wall += s.kind[i] == int(Kind::Wall);
   if (n_wall != P_.n_wall) throw InputError("snapshot's wall particle count differs from the case's");
-  from_host<D>(s.x, n, P_.x);
-  from_host<D>(s.v, n, P_.v);
-  from_host<D>(s.a, n, P_.a);
-  from_host(s.m, n, P_.m);
-  from_host(s.rho, n, P_.rho);
-  from_host(s.drho, n, P_.drho);
-  from_host(s.p, n, P_.p);
-  from_host(s.material, n, P_.mat);
-  from_host(s.kind, n, P_.kind);
+  for_each_snapshot_field(P_, s, [n](const auto& view, const auto& vec) { from_host(vec, n, view); });
   time_ = s.time;
   step_ = s.step;
   // Wall state and the cell list for probes; the stored forces are kept.
