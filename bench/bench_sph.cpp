@@ -100,8 +100,8 @@ void BM_PredictCorrect(benchmark::State& state) {
   auto sim = dam_break<D>(int(state.range(0)));
   auto& P = sim->particle_views();
   for (auto _ : state) {
-    predict(P, sim->grid(), sim->fluid_table(), Real(1e-9));
-    correct(P, sim->grid(), sim->fluid_table(), Real(1e-9));
+    predict(P, sim->grid(), sim->fluid_table(), sim->soil_table(), Real(1e-9));
+    correct(P, sim->grid(), sim->fluid_table(), sim->soil_table(), Real(1e-9));
     Kokkos::fence();
   }
   state.SetItemsProcessed(state.iterations() * P.n);
@@ -111,7 +111,7 @@ void BM_StepScan(benchmark::State& state) {
   auto sim = dam_break<D>(int(state.range(0)));
   auto& P = sim->particle_views();
   for (auto _ : state) {
-    auto s = scan_fluid(P, sim->grid());
+    auto s = scan_particles(P, sim->grid());
     benchmark::DoNotOptimize(s);
   }
   state.SetItemsProcessed(state.iterations() * P.n);

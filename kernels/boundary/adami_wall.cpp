@@ -1,5 +1,6 @@
 #include "boundary/adami_wall.hpp"
 
+#include "soil/stress.hpp"
 #include "sph/tait_eos.hpp"
 
 namespace geosph {
@@ -16,28 +17,51 @@ struct AdamiWall {
     const Vec<D> x_w = load<D>(P.x, w);
     const Vec<D> v_w = load<D>(P.v, w);
     const WallMaterial wm = walls(P.mat(w));
-    const FluidMaterial f = fluids(wm.fluid);
-    Real sumW = 0, sumPW = 0;
-    Vec<D> sumRhoRW = Vec<D>::zero(), sumVW = Vec<D>::zero();
+    Real sumW = 0, sumPW = 0, sumWs = 0, sumWall = 0;
+    Vec<D> sumRhoRW = Vec<D>::zero(), sumRhoRWs = Vec<D>::zero(), sumVW = Vec<D>::zero();
+    SymTensor sumSigW = SymTensor::zero();
     grid.for_each_neighbour(x_w, w, [&](int j, const Vec<D>& r_wj, Real r) GEOSPH_INLINE_LAMBDA {
-      if (P.kind(j) != int(Kind::Fluid)) return;
+      const int kind_j = P.kind(j);
+      if (kind_j == int(Kind::Wall)) return;
       const Real W = prm.kernel.W(r);
-      sumW += W;
-      sumPW += P.p(j) * W;
-      sumRhoRW += (P.rho(j) * W) * r_wj;
+      sumWall += W;
       sumVW += W * load<D>(P.v, j);
+      if (kind_j == int(Kind::Fluid)) {
+        sumW += W;
+        sumPW += P.p(j) * W;
+        sumRhoRW += (P.rho(j) * W) * r_wj;
+      } else {
+        sumWs += W;
+        sumSigW = sumSigW + W * load_tensor(P.sigma, j);
+        sumRhoRWs += (P.rho(j) * W) * r_wj;
+      }
     });
-    Real p_w = 0;
-    Vec<D> vt = v_w;
-    if (sumW > Real(0)) {
-      const Vec<D> g_rel = prm.gravity - load<D>(P.a, w);
-      p_w = (sumPW + dot(g_rel, sumRhoRW)) / sumW;
-      if (p_w < Real(0)) p_w = 0;
-      vt = (Real(1) / sumW) * sumVW;
+    const Vec<D> g_rel = prm.gravity - load<D>(P.a, w);
+    if (wm.fluid >= 0) {
+      Real p_w = 0;
+      if (sumW > Real(0)) {
+        p_w = (sumPW + dot(g_rel, sumRhoRW)) / sumW;
+        if (p_w < Real(0)) p_w = 0;
+      }
+      P.p(w) = p_w;
+      P.rho(w) = tait_density(fluids(wm.fluid), p_w);
     }
-    P.p(w) = p_w;
-    P.rho(w) = tait_density(f, p_w);
-    const Vec<D> vg = (wm.slip == WallSlip::NoSlip) ? Real(2) * v_w - vt : vt;
+    if (P.soil_fields) {
+      // soil: Shepard mean of the soil stress plus the weight of the soil between the particles,
+      // added to the mean stress (the stress analogue of the pressure term above)
+      SymTensor sig = SymTensor::zero();
+      if (sumWs > Real(0)) {
+        const Real iw = Real(1) / sumWs;
+        sig = iw * sumSigW;
+        const Real dp_w = dot(g_rel, sumRhoRWs) * iw;
+        sig.xx -= dp_w;
+        sig.yy -= dp_w;
+        sig.zz -= dp_w;
+      }
+      store_tensor(P.sigma, w, sig);
+    }
+    const Vec<D> vt = sumWall > Real(0) ? (Real(1) / sumWall) * sumVW : v_w;
+    const Vec<D> vg = (wm.slip == WallSlip::FreeSlip) ? vt : Real(2) * v_w - vt;
     store<D>(P.vg, w, vg);
   }
 };

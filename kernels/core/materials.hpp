@@ -5,6 +5,8 @@
 #include <type_traits>
 
 #include "core/real.hpp"
+#include "soil/drucker_prager.hpp"
+#include "soil/jaumann_stress_rate.hpp"
 
 namespace geosph {
 
@@ -17,18 +19,34 @@ struct FluidMaterial {
   int gamma_int;  // gamma when it is a whole number (7 for water), else 0: a fast exact power
 };
 
-enum class WallSlip : int { NoSlip = 0, FreeSlip = 1 };
+// Elasto-plastic Drucker-Prager soil (Bui et al. 2008, seed 000).
+struct SoilMaterial {
+  Real rho0;            // initial density
+  ElasticModuli el;     // K, G from E and nu
+  DruckerPrager yield;  // alpha_phi, k_c, alpha_psi
+  Real c_p;             // P-wave speed sqrt((K + 4 G / 3) / rho0): the soil's sound speed
+  Real as_epsilon;      // artificial stress epsilon (Gray et al. 2001); 0 = off
+  Real as_n;            // artificial stress exponent n of f_ij^n
+  Real alpha, beta;     // Monaghan artificial viscosity between soil particles
+};
+
+// Soil walls: no-slip (wall velocity in the velocity gradient, no limit on the wall's traction),
+// free-slip (the wall takes no shear) or Coulomb friction (shear traction <= mu x normal traction).
+enum class WallSlip : int { NoSlip = 0, FreeSlip = 1, Friction = 2 };
 
 // Dummy-particle wall (Adami et al. 2012).
 struct WallMaterial {
   WallSlip slip;
-  int fluid;  // fluid material whose equation of state turns wall pressure into wall density
+  int fluid;       // fluid material whose equation of state turns wall pressure into wall density; -1 none
+  Real friction;   // Coulomb coefficient for soil (WallSlip::Friction)
 };
 
 static_assert(std::is_trivially_copyable<FluidMaterial>::value, "device struct must be POD");
 static_assert(std::is_trivially_copyable<WallMaterial>::value, "device struct must be POD");
+static_assert(std::is_trivially_copyable<SoilMaterial>::value, "device struct must be POD");
 
 using FluidTable = Kokkos::View<FluidMaterial*>;
 using WallTable = Kokkos::View<WallMaterial*>;
+using SoilTable = Kokkos::View<SoilMaterial*>;
 
 }  // namespace geosph

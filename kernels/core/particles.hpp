@@ -1,6 +1,8 @@
 // Structure-of-arrays particle storage: one Kokkos View per field, in the default memory space.
-// Storage is ordered by kind, walls first: [wall | fluid], so each model launches over one range.
+// Storage is ordered by kind: [wall | soil | fluid], so each model launches over one range.
 // Views are allocated with a capacity >= n so particles can be added without reallocating.
+// Soil fields (stress and its companions) are allocated only when the case has soil: a water-only
+// run neither stores nor reorders them.
 #pragma once
 #include <Kokkos_Core.hpp>
 
@@ -10,11 +12,13 @@
 
 namespace geosph {
 
-enum class Kind : int { Wall = 0, Fluid = 1 };
+enum class Kind : int { Wall = 0, Soil = 1, Fluid = 2 };  // also the storage order
 
 using ScalarView = Kokkos::View<Real*>;
 using IntView = Kokkos::View<int*>;
 template <int D> using VectorView = Kokkos::View<Real* [D]>;
+// Symmetric tensors, components (xx, yy, zz, xy, xz, yz): see soil/stress.hpp.
+using TensorView = Kokkos::View<Real* [6]>;
 
 template <int D>
 struct Particles {
@@ -31,11 +35,23 @@ struct Particles {
   ScalarView p;       // pressure
   IntView mat;        // index into the material table of the particle's kind
   IntView kind;       // Kind
+  // soil (and walls, which carry the stress extrapolated from the soil)
+  TensorView sigma;   // Cauchy stress, compression negative
+  TensorView sigma0;  // integrator: stress at the start of the step
+  TensorView dsigma;  // stress rate from the last force evaluation (Jaumann + Hooke + plastic)
+  TensorView R;       // artificial stress (Gray et al. 2001) of the current stress
+  ScalarView eps_p;   // accumulated equivalent plastic strain
+  ScalarView deps_p;  // its rate from the last force evaluation
+  VectorView<D> X;    // reference (initial) position, for displacements
   int n = 0;          // particles in use
-  int n_wall = 0;     // walls are [0, n_wall), fluid [n_wall, n)
+  int n_wall = 0;     // walls are [0, n_wall), soil [n_wall, n_wall + n_soil), fluid after
+  int n_soil = 0;
+  bool soil_fields = false;  // the soil fields are allocated
 
   int capacity() const { return int(m.extent(0)); }
-  int fluid_begin() const { return n_wall; }
+  int soil_begin() const { return n_wall; }
+  int soil_end() const { return n_wall + n_soil; }
+  int fluid_begin() const { return n_wall + n_soil; }
   int fluid_end() const { return n; }
 
   // Calls f(label, view) for every field: one list for allocation, growth and reordering.
@@ -54,9 +70,19 @@ struct Particles {
     f("geosph::p", p);
     f("geosph::mat", mat);
     f("geosph::kind", kind);
+    if (soil_fields) {
+      f("geosph::sigma", sigma);
+      f("geosph::sigma0", sigma0);
+      f("geosph::dsigma", dsigma);
+      f("geosph::R", R);
+      f("geosph::eps_p", eps_p);
+      f("geosph::deps_p", deps_p);
+      f("geosph::X", X);
+    }
   }
 
-  void allocate(int cap) {
+  void allocate(int cap, bool with_soil) {
+    soil_fields = with_soil;
     for_each_field([cap](const auto& label, auto& view) {  // label: a string literal
       using V = std::decay_t<decltype(view)>;
       view = V(label, cap);

@@ -26,17 +26,68 @@ void probe_pressure(const Particles<D>& P, const CellGrid<D>& grid, const Smooth
 }
 
 template <int D>
-Real fluid_max_coordinate(const Particles<D>& P, int axis) {
+void probe_stress(const Particles<D>& P, const CellGrid<D>& grid, const SmoothingKernel<D>& W,
+                  const VectorView<D>& points, const IntView& components, const ScalarView& out) {
+  const int n = int(points.extent(0));
+  if (n == 0) return;
+  const Particles<D> Pc = P;
+  const CellGrid<D> g = grid;
+  Kokkos::parallel_for(
+      "geosph::diagnostics::probe_stress", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int k) {
+        const Vec<D> xk = load<D>(points, k);
+        const int c = components(k);
+        Real num = 0, den = 0;
+        g.for_each_neighbour(xk, -1, [&](int j, const Vec<D>&, Real r) {
+          if (Pc.kind(j) != int(Kind::Soil)) return;
+          const Real wv = W.W(r) * Pc.m(j) / Pc.rho(j);
+          num += Pc.sigma(j, c) * wv;
+          den += wv;
+        });
+        out(k) = den > Real(0) ? num / den : Real(0);
+      });
+}
+
+template <int D>
+Real max_coordinate(const Particles<D>& P, int begin, int end, int axis) {
   Real best = -std::numeric_limits<Real>::infinity();
-  if (P.fluid_end() <= P.fluid_begin()) return best;
+  if (end <= begin) return best;
   auto x = P.x;
   Kokkos::parallel_reduce(
-      "geosph::diagnostics::fluid_max", Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()),
+      "geosph::diagnostics::max_coordinate", Kokkos::RangePolicy<>(begin, end),
       KOKKOS_LAMBDA(int i, Real& m) {
         if (x(i, axis) > m) m = x(i, axis);
       },
       Kokkos::Max<Real>(best));
   return best;
+}
+
+template <int D>
+Real kinetic_energy(const Particles<D>& P, int begin, int end) {
+  Real e = 0;
+  if (end <= begin) return e;
+  auto v = P.v;
+  auto m = P.m;
+  Kokkos::parallel_reduce(
+      "geosph::diagnostics::kinetic_energy", Kokkos::RangePolicy<>(begin, end),
+      KOKKOS_LAMBDA(int i, Real& sum) {
+        Real v2 = 0;
+        for (int d = 0; d < D; ++d) v2 += v(i, d) * v(i, d);
+        sum += Real(0.5) * m(i) * v2;
+      },
+      e);
+  return e;
+}
+
+template <int D>
+Real particle_volume(const Particles<D>& P, int begin, int end) {
+  Real vol = 0;
+  if (end <= begin) return vol;
+  auto rho = P.rho;
+  auto m = P.m;
+  Kokkos::parallel_reduce(
+      "geosph::diagnostics::volume", Kokkos::RangePolicy<>(begin, end),
+      KOKKOS_LAMBDA(int i, Real& sum) { sum += m(i) / rho(i); }, vol);
+  return vol;
 }
 
 template <int D>
@@ -58,8 +109,16 @@ template void probe_pressure<2>(const Particles<2>&, const CellGrid<2>&, const S
                                 const VectorView<2>&, const ScalarView&);
 template void probe_pressure<3>(const Particles<3>&, const CellGrid<3>&, const SmoothingKernel<3>&,
                                 const VectorView<3>&, const ScalarView&);
-template Real fluid_max_coordinate<2>(const Particles<2>&, int);
-template Real fluid_max_coordinate<3>(const Particles<3>&, int);
+template void probe_stress<2>(const Particles<2>&, const CellGrid<2>&, const SmoothingKernel<2>&,
+                              const VectorView<2>&, const IntView&, const ScalarView&);
+template void probe_stress<3>(const Particles<3>&, const CellGrid<3>&, const SmoothingKernel<3>&,
+                              const VectorView<3>&, const IntView&, const ScalarView&);
+template Real max_coordinate<2>(const Particles<2>&, int, int, int);
+template Real max_coordinate<3>(const Particles<3>&, int, int, int);
+template Real kinetic_energy<2>(const Particles<2>&, int, int);
+template Real kinetic_energy<3>(const Particles<3>&, int, int);
+template Real particle_volume<2>(const Particles<2>&, int, int);
+template Real particle_volume<3>(const Particles<3>&, int, int);
 template Real surface_elevation<2>(const Particles<2>&, Real, Real, Real);
 template Real surface_elevation<3>(const Particles<3>&, Real, Real, Real);
 

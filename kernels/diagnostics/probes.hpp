@@ -12,9 +12,22 @@ template <int D>
 void probe_pressure(const Particles<D>& P, const CellGrid<D>& grid, const SmoothingKernel<D>& W,
                     const VectorView<D>& points, const ScalarView& out);
 
-// Largest coordinate `axis` of any fluid particle (the surge front for axis 0); -inf if none.
+// Shepard-normalised interpolation of one soil stress component (0..5: xx yy zz xy xz yz) at
+// each point, over soil particles; 0 where no soil.
 template <int D>
-Real fluid_max_coordinate(const Particles<D>& P, int axis);
+void probe_stress(const Particles<D>& P, const CellGrid<D>& grid, const SmoothingKernel<D>& W,
+                  const VectorView<D>& points, const IntView& components, const ScalarView& out);
+
+// Largest coordinate `axis` of any particle in [begin, end) (the surge front, the soil runout);
+// -inf if none.
+template <int D>
+Real max_coordinate(const Particles<D>& P, int begin, int end, int axis);
+
+// Kinetic energy sum m v^2 / 2 and volume sum m / rho over [begin, end).
+template <int D>
+Real kinetic_energy(const Particles<D>& P, int begin, int end);
+template <int D>
+Real particle_volume(const Particles<D>& P, int begin, int end);
 
 // Free-surface elevation at horizontal position `at` (axis 0): the highest fluid particle whose
 // horizontal distance is below `half_width`, plus half a spacing `top_offset`; -inf if none.

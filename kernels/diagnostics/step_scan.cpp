@@ -22,13 +22,13 @@ Real max_squared_norm(const char* label, const VectorView<D>& w, const Kokkos::R
 }  // namespace detail
 
 template <int D>
-StepScan scan_fluid(const Particles<D>& P, const CellGrid<D>& grid) {
+StepScan scan_particles(const Particles<D>& P, const CellGrid<D>& grid) {
   StepScan s;
-  if (P.fluid_end() <= P.fluid_begin()) return s;
+  if (P.n <= P.soil_begin()) return s;
   auto x = P.x, v = P.v, a = P.a;
   auto rho = P.rho;  // used by the first-bad scan
   const CellGrid<D> g = grid;
-  const Kokkos::RangePolicy<> range(P.fluid_begin(), P.fluid_end());
+  const Kokkos::RangePolicy<> range(P.soil_begin(), P.fluid_end());  // soil and fluid
   const Real v2 = detail::max_squared_norm<D>("geosph::diagnostics::max_speed", P.v, range);
   const Real a2 = detail::max_squared_norm<D>("geosph::diagnostics::max_acceleration", P.a, range);
   int bad = INT_MAX;
@@ -49,7 +49,7 @@ StepScan scan_fluid(const Particles<D>& P, const CellGrid<D>& grid) {
   return s;
 }
 
-template StepScan scan_fluid<2>(const Particles<2>&, const CellGrid<2>&);
-template StepScan scan_fluid<3>(const Particles<3>&, const CellGrid<3>&);
+template StepScan scan_particles<2>(const Particles<2>&, const CellGrid<2>&);
+template StepScan scan_particles<3>(const Particles<3>&, const CellGrid<3>&);
 
 }  // namespace geosph

@@ -1,4 +1,4 @@
-// Per-step reductions over the fluid: the speeds and accelerations the time step needs, and the
+// Per-step reductions over the moving particles (soil and fluid): the speeds and accelerations the time step needs, and the
 // first particle (lowest index) that is non-finite or has left the domain on a closed axis.
 #pragma once
 #include "core/particles.hpp"
@@ -7,12 +7,12 @@
 namespace geosph {
 
 struct StepScan {
-  Real v_max = 0;    // largest fluid speed
-  Real a_max = 0;    // largest fluid acceleration magnitude
+  Real v_max = 0;    // largest soil or fluid speed
+  Real a_max = 0;    // largest soil or fluid acceleration magnitude
   int bad = -1;      // first bad particle, -1 if none
 };
 
 template <int D>
-StepScan scan_fluid(const Particles<D>& P, const CellGrid<D>& grid);
+StepScan scan_particles(const Particles<D>& P, const CellGrid<D>& grid);
 
 }  // namespace geosph

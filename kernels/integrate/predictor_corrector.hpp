@@ -3,7 +3,10 @@
 //   evaluate: a, drho at (x*, v*, rho*), every field at the same time level
 //   correct:  x' = x + dt v*,    v' = v + dt a,     rho' = rho + dt drho
 // The predictor uses the rates of the previous midpoint, so local errors are O(dt^3): second
-// order. The start-of-step state is kept in x0, v0, rho0. Fluid particles only.
+// order. The start-of-step state is kept in x0, v0, rho0 (and sigma0). Fluid and soil particles.
+// Soil stress follows the same scheme, with the return to the yield surface after each update
+// (Bui et al. 2008): sigma* = return(sigma + dt/2 dsigma), sigma' = return(sigma0 + dt dsigma);
+// the corrector adds the step's plastic strain (flow rule plus what the return removed).
 #pragma once
 #include "core/materials.hpp"
 #include "core/particles.hpp"
@@ -12,10 +15,12 @@
 namespace geosph {
 
 template <int D>
-void predict(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids, Real dt);
+void predict(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids,
+             const SoilTable& soils, Real dt);
 
 template <int D>
-void correct(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids, Real dt);
+void correct(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids,
+             const SoilTable& soils, Real dt);
 
 // Pressure of every fluid particle from its density.
 template <int D>

@@ -27,13 +27,15 @@ void reorder_by_cell(Particles<D>& P, CellGrid<D>& grid) {
   const int n = P.n, nc = grid.ncells;
   if (n == 0) return;
   IntView keys("geosph::reorder::keys", n), order("geosph::reorder::order", n);
-  IntView offsets("geosph::reorder::offsets", 2 * nc + 1), counts("geosph::reorder::counts", 2 * nc);
+  // key = kind * ncells + cell: kinds stay in their ranges [wall | soil | fluid], cells inside them
+  constexpr int kinds = 3;
+  IntView offsets("geosph::reorder::offsets", kinds * nc + 1), counts("geosph::reorder::counts", kinds * nc);
   auto kind = P.kind;
   auto cell_of = grid.cell_of;
   Kokkos::parallel_for(
       "geosph::neighbour::reorder_keys", Kokkos::RangePolicy<>(0, n),
-      KOKKOS_LAMBDA(int i) { keys(i) = (kind(i) == int(Kind::Wall) ? 0 : nc) + cell_of(i); });
-  counting_sort(keys, n, 2 * nc, offsets, order, counts);
+      KOKKOS_LAMBDA(int i) { keys(i) = kind(i) * nc + cell_of(i); });
+  counting_sort(keys, n, kinds * nc, offsets, order, counts);
   P.for_each_field([&](const char*, auto& view) { detail::permute(view, order, n); });
 }
 

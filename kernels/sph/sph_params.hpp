@@ -18,6 +18,10 @@ struct SphParams {
   Real eta2 = 0;   // 0.01 h^2, keeps mu_ij finite as r -> 0
   DensityDiffusion diffusion = DensityDiffusion::None;
   Real delta = 0;  // delta-SPH coefficient
+  // soil
+  Real W_dp = 1;                   // W at the initial spacing: f_ij = W(r_ij) / W(dp) (artificial stress)
+  bool gradient_correction = true; // velocity gradient with the kernel-gradient correction (Bonet & Lok 1999)
+  Real damping = 0;                // 1/s: soil acceleration -= damping v (gravity-ramp initialisation)
 };
 
 static_assert(std::is_trivially_copyable<SphParams<2>>::value, "device struct must be POD");

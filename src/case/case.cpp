@@ -50,17 +50,46 @@ void apply_override(toml::table& doc, const std::string& assignment, std::set<st
   from_cli.insert(key);
 }
 
+void read_soil(Section& m, Case& c, SoilSpec& s) {
+  s.density = m.number("density");
+  if (!(s.density > 0)) m.fail("density", "must be > 0 (kg/m^3)");
+  s.E = m.number("E");
+  if (!(s.E > 0)) m.fail("E", "Young's modulus must be > 0 (Pa)");
+  s.nu = m.number("nu");
+  if (!(s.nu >= 0 && s.nu < 0.5)) m.fail("nu", "Poisson's ratio must lie in [0, 0.5)");
+  s.phi = m.number("phi");
+  if (!(s.phi >= 0 && s.phi < 90)) m.fail("phi", "friction angle in degrees, in [0, 90)");
+  s.psi = m.number("psi", 0.0);
+  if (!(s.psi >= 0 && s.psi <= s.phi)) m.fail("psi", "dilatancy angle in degrees, in [0, phi]");
+  s.c = m.number("c", 0.0);
+  if (!(s.c >= 0)) m.fail("c", "cohesion must be >= 0 (Pa)");
+  if (s.phi == 0 && s.c == 0) m.fail("c", "phi = 0 needs a cohesion c > 0 (else the soil has no strength)");
+  s.cone = m.text("cone", c.dimension == 2 ? "plane_strain" : "compression");
+  if (s.cone != "plane_strain" && s.cone != "compression" && s.cone != "extension" && s.cone != "inscribed")
+    m.fail("cone", "must be \"plane_strain\", \"compression\", \"extension\" or \"inscribed\"");
+  s.as_epsilon = m.number("artificial_stress", 0.5);
+  if (s.as_epsilon < 0) m.fail("artificial_stress", "must be >= 0 (0 = off)");
+  s.as_n = m.number("artificial_stress_n", 2.55);
+  if (!(s.as_n > 0)) m.fail("artificial_stress_n", "must be > 0");
+  s.alpha = m.number("alpha", 0.1);
+  s.beta = m.number("beta", 0.0);
+  if (s.alpha < 0 || s.beta < 0) m.fail("alpha", "alpha and beta must be >= 0");
+  s.K0 = m.number("K0", 0.0);
+  if (s.K0 < 0) m.fail("K0", "must be >= 0 (0 = nu / (1 - nu))");
+}
+
 void read_materials(Section& root, Case& c) {
   Section mats = root.table("materials");
   const std::vector<std::string> names = mats.subtable_names();
+  const std::string known = "known: tait, drucker_prager, wall";
   std::vector<std::string> fluid_names;  // pass 1: walls may name any fluid
   for (const auto& name : names) {
     const std::string model = mats.peek_text(name, "model");
     if (model == "tait") fluid_names.push_back(name);
-    else if (model != "wall") {
+    else if (model != "wall" && model != "drucker_prager") {
       Section m = mats.table(name);
       m.text("model");  // missing or not a string: says so
-      m.fail("model", "unknown model '" + model + "' (known: tait, wall)");
+      m.fail("model", "unknown model '" + model + "' (" + known + ")");
     }
   }
   for (const auto& name : names) {
@@ -76,39 +105,54 @@ void read_materials(Section& root, Case& c) {
       f.gamma = m.number("gamma", 7.0);
       if (!(f.gamma > 0)) m.fail("gamma", "must be > 0");
       c.fluids.push_back(f);
+    } else if (model == "drucker_prager") {
+      SoilSpec s;
+      s.name = name;
+      read_soil(m, c, s);
+      c.soils.push_back(s);
     } else if (model == "wall") {
       WallSpec w;
       w.name = name;
       const std::string slip = m.text("boundary", "no_slip");
-      if (slip == "no_slip") w.no_slip = true;
-      else if (slip == "free_slip") w.no_slip = false;
-      else m.fail("boundary", "must be \"no_slip\" or \"free_slip\", not '" + slip + "'");
-      const std::string fluid = m.text("fluid", fluid_names.empty() ? std::string() : fluid_names[0]);
+      if (slip == "no_slip") w.slip = Slip::NoSlip;
+      else if (slip == "free_slip") w.slip = Slip::FreeSlip;
+      else if (slip == "friction") w.slip = Slip::Friction;
+      else m.fail("boundary", "must be \"no_slip\", \"free_slip\" or \"friction\", not '" + slip + "'");
+      if (w.slip == Slip::Friction) {
+        w.friction = m.number("friction");
+        if (!(w.friction >= 0)) m.fail("friction", "the Coulomb coefficient must be >= 0");
+      }
       w.fluid = -1;
-      for (std::size_t k = 0; k < fluid_names.size(); ++k)
-        if (fluid_names[k] == fluid) w.fluid = int(k);
-      if (w.fluid < 0) m.fail("fluid", "names no fluid material ('" + fluid + "')");
+      if (!fluid_names.empty() || m.has("fluid")) {
+        const std::string fluid = m.text("fluid", fluid_names.empty() ? std::string() : fluid_names[0]);
+        for (std::size_t k = 0; k < fluid_names.size(); ++k)
+          if (fluid_names[k] == fluid) w.fluid = int(k);
+        if (w.fluid < 0) m.fail("fluid", "names no fluid material ('" + fluid + "')");
+      }
       c.walls.push_back(w);
     } else {
-      m.fail("model", "unknown model '" + model + "' (known: tait, wall)");
+      m.fail("model", "unknown model '" + model + "' (" + known + ")");
     }
     m.finish();
   }
   mats.finish();
-  if (c.fluids.empty()) mats.fail_section("needs at least one material with model = \"tait\"");
+  if (c.fluids.empty() && c.soils.empty())
+    mats.fail_section("needs at least one material with model = \"tait\" or \"drucker_prager\"");
 }
 
-int material_index(Section& s, const Case& c, bool wall) {
+int material_index(Section& s, const Case& c, const std::string& kind) {
   const std::string name = s.text("material");
-  if (wall) {
-    for (std::size_t k = 0; k < c.walls.size(); ++k)
-      if (c.walls[k].name == name) return int(k);
-  } else {
-    for (std::size_t k = 0; k < c.fluids.size(); ++k)
-      if (c.fluids[k].name == name) return int(k);
-  }
-  s.fail("material", "'" + name + "' is not a " + std::string(wall ? "wall" : "fluid") +
-                         " material in [materials]");
+  auto find = [&name](const auto& list) {
+    for (std::size_t k = 0; k < list.size(); ++k)
+      if (list[k].name == name) return int(k);
+    return -1;
+  };
+  const int k = kind == "wall" ? find(c.walls) : kind == "soil" ? find(c.soils) : find(c.fluids);
+  if (k < 0)
+    s.fail("material", "'" + name + "' is not a " + kind + " material in [materials] (" +
+                           (kind == "wall" ? "model = \"wall\"" : kind == "soil" ? "model = \"drucker_prager\""
+                                                                              : "model = \"tait\"") + ")");
+  return k;
 }
 
 void read_geometry(Section& root, Case& c) {
@@ -120,9 +164,11 @@ void read_geometry(Section& root, Case& c) {
     s.name = name;
     s.type = r.text("type");
     const std::string kind = r.text("kind", s.type == "tank" ? "wall" : "fluid");
-    if (kind != "fluid" && kind != "wall") r.fail("kind", "must be \"fluid\" or \"wall\"");
+    if (kind != "fluid" && kind != "wall" && kind != "soil")
+      r.fail("kind", "must be \"fluid\", \"soil\" or \"wall\"");
     s.is_wall = (kind == "wall");
-    s.material = material_index(r, c, s.is_wall);
+    s.is_soil = (kind == "soil");
+    s.material = material_index(r, c, kind);
     if (s.type == "box" || s.type == "tank") {
       s.min = r.numbers("min", c.dimension);
       s.max = r.numbers("max", c.dimension);
@@ -141,14 +187,14 @@ void read_geometry(Section& root, Case& c) {
     } else {
       r.fail("type", "unknown region type '" + s.type + "' (known: box, polygon, tank)");
     }
-    if (!s.is_wall) s.hydrostatic = r.boolean("hydrostatic", true);
+    if (!s.is_wall && !s.is_soil) s.hydrostatic = r.boolean("hydrostatic", true);
     c.regions.push_back(s);
     r.finish();
   }
   g.finish();
   bool fluid = false;
   for (const auto& r : c.regions) fluid = fluid || !r.is_wall;
-  if (!fluid) g.fail_section("defines no fluid region");
+  if (!fluid) g.fail_section("defines no fluid or soil region");
 }
 
 void read_probes(Section& root, Case& c) {
@@ -159,16 +205,42 @@ void read_probes(Section& root, Case& c) {
     ProbeSpec s;
     s.name = name;
     const std::string type = p.text("type");
+    auto of_kind = [&]() {
+      const std::string k = p.text("kind", "fluid");
+      if (k != "fluid" && k != "soil") p.fail("kind", "must be \"fluid\" or \"soil\"");
+      if (k == "soil" && c.soils.empty()) p.fail("kind", "the case has no soil material");
+      return k == "soil";
+    };
     if (type == "pressure") {
       s.type = ProbeType::Pressure;
       s.point = p.numbers("point", c.dimension);
+    } else if (type == "stress") {
+      s.type = ProbeType::Stress;
+      s.point = p.numbers("point", c.dimension);
+      const std::string comp = p.text("component");
+      const char* names[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+      s.component = -1;
+      for (int k = 0; k < 6; ++k)
+        if (comp == names[k]) s.component = k;
+      if (s.component < 0) p.fail("component", "must be one of xx, yy, zz, xy, xz, yz");
+      if (c.soils.empty()) p.fail("type", "stress probes need a soil material");
     } else if (type == "surface") {
       s.type = ProbeType::Surface;
       s.x = p.number("x");
     } else if (type == "front") {
       s.type = ProbeType::Front;
+      s.soil = of_kind();
+      s.axis = p.integer("axis", 0);
+      if (s.axis < 0 || s.axis >= c.dimension) p.fail("axis", "must be 0 .. dimension - 1");
+    } else if (type == "kinetic_energy") {
+      s.type = ProbeType::KineticEnergy;
+      s.soil = of_kind();
+    } else if (type == "volume") {
+      s.type = ProbeType::Volume;
+      s.soil = of_kind();
     } else {
-      p.fail("type", "unknown probe type '" + type + "' (known: pressure, surface, front)");
+      p.fail("type", "unknown probe type '" + type +
+                         "' (known: pressure, stress, surface, front, kinetic_energy, volume)");
     }
     c.probes.push_back(s);
     p.finish();
@@ -230,6 +302,7 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
     if (!(c.cfl > 0)) s.fail("cfl", "must be > 0");
     c.reorder_every = s.integer("reorder_every", 20);
     if (c.reorder_every < 0) s.fail("reorder_every", "must be >= 0 (0 = never)");
+    c.gradient_correction = s.boolean("gradient_correction", true);
     s.finish();
   }
   std::vector<double> g0(dim, 0.0);
@@ -259,6 +332,23 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   read_materials(root, c);
   read_geometry(root, c);
   read_probes(root, c);
+  if (!c.soils.empty() || root.has("initial_stress")) {
+    Section is = root.table("initial_stress");
+    const std::string method = is.text("method", "geostatic");
+    if (method == "geostatic") c.initial_stress = InitialStress::Geostatic;
+    else if (method == "gravity_ramp") c.initial_stress = InitialStress::GravityRamp;
+    else if (method == "none") c.initial_stress = InitialStress::None;
+    else is.fail("method", "must be \"geostatic\", \"gravity_ramp\" or \"none\"");
+    if (c.initial_stress == InitialStress::GravityRamp) {
+      c.ramp_time = is.number("ramp_time");
+      if (!(c.ramp_time > 0)) is.fail("ramp_time", "must be > 0 (s)");
+      c.damping = is.number("damping");
+      if (!(c.damping >= 0)) is.fail("damping", "must be >= 0 (1/s)");
+      c.damping_until = is.number("damping_until", 2 * c.ramp_time);
+      if (c.damping_until < 0) is.fail("damping_until", "must be >= 0 (s)");
+    }
+    is.finish();
+  }
   root.finish();
   return c;
 }

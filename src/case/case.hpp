@@ -18,17 +18,33 @@ struct FluidSpec {
   double gamma = 7;
 };
 
+// Elasto-plastic Drucker-Prager soil (Bui et al. 2008). Angles in degrees, stresses in Pa.
+struct SoilSpec {
+  std::string name;
+  double density = 0;    // kg/m^3
+  double E = 0, nu = 0;  // Young's modulus (Pa), Poisson's ratio
+  double phi = 0, psi = 0, c = 0;  // friction and dilatancy angles (degrees), cohesion (Pa)
+  std::string cone;      // plane_strain (2D) | compression | extension | inscribed (3D)
+  double as_epsilon = 0.5, as_n = 2.55;  // artificial stress (Gray et al. 2001; Bui et al. 2008)
+  double alpha = 0.1, beta = 0.0;        // Monaghan viscosity between soil particles
+  double K0 = 0;         // at-rest coefficient for the geostatic stress; 0 = nu / (1 - nu)
+};
+
+enum class Slip { NoSlip, FreeSlip, Friction };
+
 struct WallSpec {
   std::string name;
-  bool no_slip = true;
-  int fluid = 0;  // index into fluids: the EOS that turns wall pressure into density
+  Slip slip = Slip::NoSlip;
+  double friction = 0;  // Coulomb coefficient with soil (Slip::Friction)
+  int fluid = 0;  // index into fluids: the EOS that turns wall pressure into density; -1 none
 };
 
 struct RegionSpec {
   std::string name;
   std::string type;        // box | polygon | tank
   bool is_wall = false;    // kind of the particles it makes
-  int material = 0;        // index into fluids or walls
+  bool is_soil = false;
+  int material = 0;        // index into fluids, soils or walls
   std::vector<double> min, max;                    // box, tank (tank: the interior)
   std::vector<std::array<double, 2>> points;       // polygon (2D)
   bool open_top = true;    // tank
@@ -36,14 +52,19 @@ struct RegionSpec {
   bool hydrostatic = true; // fluid: initial density from the hydrostatic pressure
 };
 
-enum class ProbeType { Pressure, Surface, Front };
+enum class ProbeType { Pressure, Stress, Surface, Front, KineticEnergy, Volume };
 
 struct ProbeSpec {
   std::string name;
   ProbeType type = ProbeType::Pressure;
-  std::vector<double> point;  // pressure
+  std::vector<double> point;  // pressure, stress
+  int component = 0;          // stress: 0..5 = xx yy zz xy xz yz
   double x = 0;               // surface: horizontal position
+  bool soil = false;          // front, kinetic_energy, volume: of the soil (else the fluid)
+  int axis = 0;               // front: which coordinate
 };
+
+enum class InitialStress { None, Geostatic, GravityRamp };
 
 struct Case {
   std::string file;  // where it was read from
@@ -57,6 +78,7 @@ struct Case {
   double delta = 0.1;
   double cfl = 0.25;
   int reorder_every = 20;
+  bool gradient_correction = true;  // soil velocity gradient with the kernel-gradient correction
   std::vector<double> gravity;
   // [time]
   double t_end = 0, output_every = 0, probe_every = 0, dt_max = 0;
@@ -65,9 +87,15 @@ struct Case {
   std::vector<bool> periodic;
   // [materials.*], [geometry.*], [probes.*]
   std::vector<FluidSpec> fluids;
+  std::vector<SoilSpec> soils;
   std::vector<WallSpec> walls;
   std::vector<RegionSpec> regions;
   std::vector<ProbeSpec> probes;
+  // [initial_stress] (soil)
+  InitialStress initial_stress = InitialStress::Geostatic;
+  double ramp_time = 0;      // gravity_ramp: gravity grows linearly over this time
+  double damping = 0;        // gravity_ramp: 1/s, soil acceleration -= damping v ...
+  double damping_until = 0;  // ... until this time
 
   toml::table resolved;
 };

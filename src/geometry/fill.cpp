@@ -32,13 +32,15 @@ bool inside_polygon(const std::vector<std::array<double, 2>>& poly, double x, do
   return in;
 }
 
+int region_kind(const RegionSpec& r) { return r.is_wall ? 0 : r.is_soil ? 1 : 2; }
+
 void fill_region(const Case& c, const RegionSpec& r, int index, int layers_default, HostParticles& out) {
   const int dim = c.dimension;
   const double dp = c.dp;
   const std::size_t before = out.size();
   auto add = [&](const std::array<double, 3>& p) {
     out.x.push_back(p);
-    out.is_wall.push_back(r.is_wall ? 1 : 0);
+    out.kind.push_back(region_kind(r));
     out.material.push_back(r.material);
     out.region.push_back(index);
   };
@@ -86,9 +88,9 @@ void fill_region(const Case& c, const RegionSpec& r, int index, int layers_defau
 
 HostParticles fill_regions(const Case& c, int layers_default) {
   HostParticles out;
-  for (int pass = 0; pass < 2; ++pass)  // walls, then fluid
+  for (int pass = 0; pass < 3; ++pass)  // walls, soil, fluid
     for (std::size_t k = 0; k < c.regions.size(); ++k)
-      if (c.regions[k].is_wall == (pass == 0)) fill_region(c, c.regions[k], int(k), layers_default, out);
+      if (region_kind(c.regions[k]) == pass) fill_region(c, c.regions[k], int(k), layers_default, out);
   return out;
 }
 

@@ -11,13 +11,13 @@ namespace geosph {
 
 struct HostParticles {
   std::vector<std::array<double, 3>> x;
-  std::vector<int> is_wall;   // 1 wall, 0 fluid
-  std::vector<int> material;  // index into the wall or fluid table
+  std::vector<int> kind;      // Kind: 0 wall, 1 soil, 2 fluid
+  std::vector<int> material;  // index into the wall, soil or fluid table
   std::vector<int> region;    // index into Case::regions
   std::size_t size() const { return x.size(); }
 };
 
-// Walls first, then fluid. `layers_default` is used where a tank asks for 0 layers.
+// Walls first, then soil, then fluid (the storage order). `layers_default` is used where a tank asks for 0 layers.
 // Throws InputError for a region that holds no particles.
 HostParticles fill_regions(const Case& c, int layers_default);
 

@@ -90,6 +90,13 @@ void write_snapshot(const std::string& path, const SnapshotData& s) {
     write_dataset(file, "pressure", s.p, 1, rt);
     write_dataset(file, "material", s.material, 1, H5T_NATIVE_INT);
     write_dataset(file, "kind", s.kind, 1, H5T_NATIVE_INT);
+    if (s.has_soil()) {
+      write_dataset(file, "stress", s.stress, 6, rt);
+      write_dataset(file, "stress_rate", s.stress_rate, 6, rt);
+      write_dataset(file, "plastic_strain", s.plastic_strain, 1, rt);
+      write_dataset(file, "plastic_strain_rate", s.plastic_strain_rate, 1, rt);
+      write_dataset(file, "reference_position", s.reference, 3, rt);
+    }
   } catch (...) {
     H5Fclose(file);
     std::remove(tmp.c_str());
@@ -130,6 +137,12 @@ SnapshotData read_snapshot(const std::string& path) {
        read_dataset(file, "pressure", s.p, n, rt) &&
        read_dataset(file, "material", s.material, n, H5T_NATIVE_INT) &&
        read_dataset(file, "kind", s.kind, n, H5T_NATIVE_INT);
+  if (ok && H5Lexists(file, "stress", H5P_DEFAULT) > 0)
+    ok = read_dataset(file, "stress", s.stress, 6 * n, rt) &&
+         read_dataset(file, "stress_rate", s.stress_rate, 6 * n, rt) &&
+         read_dataset(file, "plastic_strain", s.plastic_strain, n, rt) &&
+         read_dataset(file, "plastic_strain_rate", s.plastic_strain_rate, n, rt) &&
+         read_dataset(file, "reference_position", s.reference, 3 * n, rt);
   H5Fclose(file);
   if (!ok)
     throw InputError(path + ": not a complete GeoSPH snapshot (missing or mismatched datasets; "
@@ -137,7 +150,7 @@ SnapshotData read_snapshot(const std::string& path) {
   return s;
 }
 
-bool read_snapshot_header(const std::string& path, double& time, std::size_t& particles) {
+bool read_snapshot_header(const std::string& path, double& time, std::size_t& particles, bool& soil) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (::access(path.c_str(), R_OK) != 0) return false;
   hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -150,6 +163,7 @@ bool read_snapshot_header(const std::string& path, double& time, std::size_t& pa
     particles = std::size_t(H5Sget_simple_extent_npoints(space));
     H5Sclose(space);
     H5Dclose(ds);
+    soil = H5Lexists(file, "stress", H5P_DEFAULT) > 0;
   }
   H5Fclose(file);
   return ok;
@@ -181,6 +195,14 @@ void write_xdmf(const std::string& path, const std::vector<XdmfEntry>& entries) 
     for (const char* v : scalars)
       x << "<Attribute Name=\"" << v << "\" AttributeType=\"Scalar\" Center=\"Node\">"
         << item(v, 1, "Float", prec) << "</Attribute>\n";
+    if (e.soil) {
+      x << "<Attribute Name=\"stress\" AttributeType=\"Tensor6\" Center=\"Node\">"
+        << item("stress", 6, "Float", prec) << "</Attribute>\n"
+        << "<Attribute Name=\"plastic_strain\" AttributeType=\"Scalar\" Center=\"Node\">"
+        << item("plastic_strain", 1, "Float", prec) << "</Attribute>\n"
+        << "<Attribute Name=\"reference_position\" AttributeType=\"Vector\" Center=\"Node\">"
+        << item("reference_position", 3, "Float", prec) << "</Attribute>\n";
+    }
     const char* ints[] = {"material", "kind"};
     for (const char* v : ints)
       x << "<Attribute Name=\"" << v << "\" AttributeType=\"Scalar\" Center=\"Node\">"

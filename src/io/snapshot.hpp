@@ -17,7 +17,10 @@ struct SnapshotData {
   std::vector<Real> x, v, a;     // 3 per particle
   std::vector<Real> m, rho, drho, p;
   std::vector<int> material, kind;
+  // soil cases only (empty otherwise); tensors as N x 6 in XDMF Tensor6 order xx xy xz yy yz zz
+  std::vector<Real> stress, stress_rate, plastic_strain, plastic_strain_rate, reference;
   std::size_t size() const { return m.size(); }
+  bool has_soil() const { return !stress.empty(); }
 };
 
 // Writes atomically (temporary name, then rename). Throws RunError on failure.
@@ -25,12 +28,13 @@ void write_snapshot(const std::string& path, const SnapshotData& s);
 // Throws InputError naming the file when it is missing or not a GeoSPH snapshot.
 SnapshotData read_snapshot(const std::string& path);
 // Only the time and the particle count (cheap: no datasets read). False if not a snapshot.
-bool read_snapshot_header(const std::string& path, double& time, std::size_t& particles);
+bool read_snapshot_header(const std::string& path, double& time, std::size_t& particles, bool& soil);
 
 struct XdmfEntry {
   std::string file;  // relative to the xdmf
   double time;
   std::size_t particles;
+  bool soil = false;  // holds the soil fields (stress, plastic strain, displacement reference)
 };
 void write_xdmf(const std::string& path, const std::vector<XdmfEntry>& entries);
 

@@ -96,8 +96,9 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
     for (int k = 0; k <= s.index; ++k) {  // keep the index of snapshots already in this folder
       double t = 0;
       std::size_t count = 0;
-      if (read_snapshot_header((out / snapshot_name(k)).string(), t, count) && t <= s.time)
-        index.push_back({snapshot_name(k), t, count});
+      bool soil = false;
+      if (read_snapshot_header((out / snapshot_name(k)).string(), t, count, soil) && t <= s.time)
+        index.push_back({snapshot_name(k), t, count, soil});
     }
   } else {
     for (const auto& e : fs::directory_iterator(out, ec)) {  // stale files of an earlier run
@@ -118,6 +119,12 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
     toml::array c0;
     for (double v : sim.fluid_sound_speeds()) c0.push_back(v);
     derived.insert("sound_speed", c0);
+    if (!c.soils.empty()) {
+      toml::array cp;
+      for (double v : sim.soil_wave_speeds()) cp.push_back(v);
+      derived.insert("soil_p_wave_speed", cp);
+      derived.insert("soil_particles", sim.soil());
+    }
     derived.insert("particles", sim.particles());
     derived.insert("wall_particles", sim.walls());
     derived.insert("fluid_particles", sim.fluid());
@@ -133,7 +140,7 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
   auto write_snap = [&]() {
     const std::string name = snapshot_name(next_index);
     write_snapshot((out / name).string(), sim.capture(next_index));
-    index.push_back({name, sim.time(), std::size_t(sim.particles())});
+    index.push_back({name, sim.time(), std::size_t(sim.particles()), sim.particle_views().soil_fields});
     write_xdmf((out / "particles.xdmf").string(), index);
     write_file_atomically((out / "probes.csv").string(), probes_csv(r));
     r.last_snapshot = (out / name).string();
@@ -156,7 +163,7 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
 
   if (!opt.quiet)
     std::cerr << "geosph: " << c.file << ": " << D << "D, " << sim.particles() << " particles (wall "
-              << sim.walls() << ", fluid " << sim.fluid() << "), h = " << sim.smoothing_length()
+              << sim.walls() << ", soil " << sim.soil() << ", fluid " << sim.fluid() << "), h = " << sim.smoothing_length()
               << " m, c0 = " << sim.sound_speed() << " m/s, " << backend_threads() << " "
               << backend_name() << " thread(s); output in " << opt.out_dir << "\n";
   const bool tty = !opt.quiet && ::isatty(2);
@@ -218,7 +225,8 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
     << "  \"case\": \"" << json_escape(c.file) << "\",\n"
     << "  \"status\": \"" << (r.status ? "interrupted" : "finished") << "\",\n"
     << "  \"particles\": " << sim.particles() << ",\n"
-    << "  \"particles_by_kind\": {\"wall\": " << sim.walls() << ", \"fluid\": " << sim.fluid() << "},\n"
+    << "  \"particles_by_kind\": {\"wall\": " << sim.walls() << ", \"soil\": " << sim.soil()
+    << ", \"fluid\": " << sim.fluid() << "},\n"
     << "  \"steps\": " << r.steps << ",\n"
     << "  \"time\": " << r.time << ",\n"
     << "  \"wall_seconds\": " << r.wall_seconds << ",\n"
@@ -241,8 +249,9 @@ std::string check_dim(const Case& c) {
   const double steps = std::ceil(c.t_end / dt);
   std::ostringstream o;
   o << c.file << ": " << D << "D, dp = " << c.dp << " m, h = " << sim.smoothing_length() << " m\n"
-    << "particles: " << sim.particles() << " (wall " << sim.walls() << ", fluid " << sim.fluid() << ")\n"
-    << "speed of sound: " << sim.sound_speed() << " m/s\n"
+    << "particles: " << sim.particles() << " (wall " << sim.walls() << ", soil " << sim.soil()
+    << ", fluid " << sim.fluid() << ")\n"
+    << "speed of sound (largest of fluid c0 and soil P-wave): " << sim.sound_speed() << " m/s\n"
     << "first dt: " << std::scientific << std::setprecision(3) << dt << " s\n" << std::defaultfloat
     << "estimated cost: about " << steps << " steps, " << std::setprecision(3)
     << steps * sim.particles() << " particle-steps, roughly " << format_seconds(steps * eval * 1.5)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "boundary/adami_wall.hpp"
@@ -10,6 +11,7 @@
 #include "geometry/fill.hpp"
 #include "integrate/predictor_corrector.hpp"
 #include "neighbour/reorder.hpp"
+#include "soil/soil_rates.hpp"
 #include "sph/fluid_rates.hpp"
 #include "sph/tait_eos.hpp"
 #include "util/error.hpp"
@@ -31,7 +33,7 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
   gmag = std::sqrt(gmag);
   double zlo = std::numeric_limits<double>::max(), zhi = -zlo;
   for (int i = 0; i < n; ++i)
-    if (!hp.is_wall[i]) {
+    if (hp.kind[i] != int(Kind::Wall)) {
       zlo = std::min(zlo, hp.x[i][D - 1]);
       zhi = std::max(zhi, hp.x[i][D - 1]);
     }
@@ -46,9 +48,10 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
     }
     c0_.push_back(c0);
     c_max_ = std::max(c_max_, c0);
+    visc_max_ = std::max(visc_max_, c.alpha * c0);
   }
 
-  fluids_ = FluidTable("geosph::fluids", c.fluids.size());
+  fluids_ = FluidTable("geosph::fluids", std::max<std::size_t>(c.fluids.size(), 1));
   auto fh = Kokkos::create_mirror_view(fluids_);
   for (std::size_t k = 0; k < c.fluids.size(); ++k) {
     const double rho0 = c.fluids[k].density, gam = c.fluids[k].gamma;
@@ -56,10 +59,33 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
     fh(k) = FluidMaterial{Real(rho0), Real(c0_[k]), Real(gam), Real(c0_[k] * c0_[k] * rho0 / gam), gi};
   }
   Kokkos::deep_copy(fluids_, fh);
+  soils_ = SoilTable("geosph::soils", std::max<std::size_t>(c.soils.size(), 1));
+  auto sh = Kokkos::create_mirror_view(soils_);
+  for (std::size_t k = 0; k < c.soils.size(); ++k) {
+    const SoilSpec& s = c.soils[k];
+    const double deg = math::pi / 180;
+    const DruckerPragerFit fit = s.cone == "plane_strain" ? DruckerPragerFit::PlaneStrain
+                                 : s.cone == "compression" ? DruckerPragerFit::Compression
+                                 : s.cone == "extension"   ? DruckerPragerFit::Extension
+                                                           : DruckerPragerFit::Inscribed;
+    const ElasticModuli el = ElasticModuli::from_young(s.E, s.nu);
+    const double cp = std::sqrt((double(el.K) + 4.0 / 3.0 * double(el.G)) / s.density);
+    c_soil_.push_back(cp);
+    c_max_ = std::max(c_max_, cp);
+    visc_max_ = std::max(visc_max_, s.alpha * cp);
+    sh(k) = SoilMaterial{Real(s.density), el, DruckerPrager::make(s.c, s.phi * deg, s.psi * deg, fit),
+                         Real(cp),        Real(s.as_epsilon), Real(s.as_n), Real(s.alpha), Real(s.beta)};
+  }
+  Kokkos::deep_copy(soils_, sh);
   walls_ = WallTable("geosph::walls", std::max<std::size_t>(c.walls.size(), 1));
   auto wh = Kokkos::create_mirror_view(walls_);
-  for (std::size_t k = 0; k < c.walls.size(); ++k)
-    wh(k) = WallMaterial{c.walls[k].no_slip ? WallSlip::NoSlip : WallSlip::FreeSlip, c.walls[k].fluid};
+  for (std::size_t k = 0; k < c.walls.size(); ++k) {
+    const WallSpec& w = c.walls[k];
+    const WallSlip slip = w.slip == Slip::NoSlip     ? WallSlip::NoSlip
+                          : w.slip == Slip::FreeSlip ? WallSlip::FreeSlip
+                                                     : WallSlip::Friction;
+    wh(k) = WallMaterial{slip, w.fluid, Real(w.friction)};
+  }
   Kokkos::deep_copy(walls_, wh);
 
   // Domain and cells.
@@ -81,12 +107,16 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
       throw InputError(c.file + ": [domain] is too large for dp (over 2e8 cells): shrink it or raise dp");
   }
 
-  // Particles: walls first, then fluid.
-  int n_wall = 0;
-  for (int i = 0; i < n; ++i) n_wall += hp.is_wall[i];
-  P_.allocate(n);
+  // Particles in storage order: walls, soil, fluid (fill_regions emits them so).
+  int n_wall = 0, n_soil = 0;
+  for (int i = 0; i < n; ++i) {
+    n_wall += hp.kind[i] == int(Kind::Wall);
+    n_soil += hp.kind[i] == int(Kind::Soil);
+  }
+  P_.allocate(n, !c.soils.empty());
   P_.n = n;
   P_.n_wall = n_wall;
+  P_.n_soil = n_soil;
   auto x = Kokkos::create_mirror_view(P_.x);
   auto m = Kokkos::create_mirror_view(P_.m);
   auto rho = Kokkos::create_mirror_view(P_.rho);
@@ -96,6 +126,8 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
   std::vector<double> surface(c.regions.size(), -std::numeric_limits<double>::max());
   for (int i = 0; i < n; ++i)
     surface[hp.region[i]] = std::max(surface[hp.region[i]], hp.x[i][D - 1] + 0.5 * dp);
+  // Walls of a soil-only case have no fluid density: they store a volume dp^D all the same.
+  const double wall_rho = c.soils.empty() ? 1000.0 : c.soils[0].density;
   for (int i = 0; i < n; ++i) {
     for (int a = 0; a < D; ++a) {
       x(i, a) = Real(hp.x[i][a]);
@@ -106,12 +138,24 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
         throw InputError(s.str());
       }
     }
-    const bool wall = hp.is_wall[i];
+    kind(i) = hp.kind[i];
+    mat(i) = hp.material[i];
+    p(i) = 0;
+    if (hp.kind[i] == int(Kind::Soil)) {
+      const double rs = c.soils[hp.material[i]].density;
+      m(i) = Real(rs * dpD);
+      rho(i) = Real(rs);
+      continue;
+    }
+    const bool wall = hp.kind[i] == int(Kind::Wall);
     const int fl = wall ? c.walls[hp.material[i]].fluid : hp.material[i];
+    if (fl < 0) {  // a wall with no fluid
+      m(i) = Real(wall_rho * dpD);
+      rho(i) = Real(wall_rho);
+      continue;
+    }
     const FluidMaterial f = fh(fl);
     m(i) = Real(c.fluids[fl].density * dpD);
-    kind(i) = wall ? int(Kind::Wall) : int(Kind::Fluid);
-    mat(i) = hp.material[i];
     double pi = 0;
     if (!wall && c.regions[hp.region[i]].hydrostatic)
       pi = c.fluids[fl].density * (-c.gravity[D - 1]) * (surface[hp.region[i]] - hp.x[i][D - 1]);
@@ -124,6 +168,10 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
   Kokkos::deep_copy(P_.p, p);
   Kokkos::deep_copy(P_.mat, mat);
   Kokkos::deep_copy(P_.kind, kind);
+  if (P_.soil_fields) {
+    Kokkos::deep_copy(P_.X, P_.x);
+    set_initial_stress(hp);
+  }
 
   prm_.kernel = SmoothingKernel<D>::make(
       c.kernel == "cubic_spline" ? KernelType::CubicSpline : KernelType::WendlandC2, Real(h));
@@ -135,26 +183,82 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
                    : c.diffusion == "molteni" ? DensityDiffusion::Molteni
                                               : DensityDiffusion::Fourtakas;
   prm_.delta = Real(c.delta);
+  prm_.W_dp = prm_.kernel.W(Real(dp));
+  prm_.gradient_correction = c.gradient_correction;
 
-  int npressure = 0;
-  for (const auto& pr : c.probes) npressure += pr.type == ProbeType::Pressure;
+  int npressure = 0, nstress = 0;
+  for (const auto& pr : c.probes) {
+    npressure += pr.type == ProbeType::Pressure;
+    nstress += pr.type == ProbeType::Stress;
+  }
   probe_points_ = VectorView<D>("geosph::probe_points", npressure);
   probe_out_ = ScalarView("geosph::probe_out", npressure);
+  stress_points_ = VectorView<D>("geosph::stress_points", nstress);
+  stress_components_ = IntView("geosph::stress_components", nstress);
+  stress_out_ = ScalarView("geosph::stress_out", nstress);
   auto pp = Kokkos::create_mirror_view(probe_points_);
-  int k = 0;
+  auto sp = Kokkos::create_mirror_view(stress_points_);
+  auto sc = Kokkos::create_mirror_view(stress_components_);
+  int kp = 0, ks = 0;
   for (const auto& pr : c.probes)
     if (pr.type == ProbeType::Pressure) {
-      for (int a = 0; a < D; ++a) pp(k, a) = Real(pr.point[a]);
-      ++k;
+      for (int a = 0; a < D; ++a) pp(kp, a) = Real(pr.point[a]);
+      ++kp;
+    } else if (pr.type == ProbeType::Stress) {
+      for (int a = 0; a < D; ++a) sp(ks, a) = Real(pr.point[a]);
+      sc(ks++) = pr.component;
     }
   Kokkos::deep_copy(probe_points_, pp);
+  Kokkos::deep_copy(stress_points_, sp);
+  Kokkos::deep_copy(stress_components_, sc);
+}
+
+// Geostatic stress: sigma_v = -(g rho dz summed over the soil above, in the particle's lattice
+// column, plus half its own row), sigma_h = K0 sigma_v on every horizontal axis (plane strain's
+// zz included: elastic confinement gives sigma_zz = nu (sigma_xx + sigma_yy) = K0 sigma_v).
+// Columns hold several materials, so layered soil gets the weight of every layer above it.
+template <int D>
+void Simulation<D>::set_initial_stress(const HostParticles& hp) {
+  if (case_.initial_stress != InitialStress::Geostatic) return;  // zero stress
+  const double dp = case_.dp, g = -case_.gravity[D - 1];
+  std::map<std::array<long long, 2>, std::vector<int>> columns;
+  for (int i = 0; i < int(hp.size()); ++i) {
+    if (hp.kind[i] != int(Kind::Soil)) continue;
+    std::array<long long, 2> key{std::llround(hp.x[i][0] / dp), D == 3 ? std::llround(hp.x[i][1] / dp) : 0};
+    columns[key].push_back(i);
+  }
+  auto sigma = Kokkos::create_mirror_view(P_.sigma);
+  Kokkos::deep_copy(sigma, Real(0));
+  for (auto& col : columns) {
+    auto& ids = col.second;
+    std::sort(ids.begin(), ids.end(), [&](int a, int b) { return hp.x[a][D - 1] > hp.x[b][D - 1]; });
+    double above = 0;  // weight per unit area of the rows above
+    for (int i : ids) {
+      const SoilSpec& s = case_.soils[hp.material[i]];
+      const double own = s.density * g * dp;
+      const double sv = -(above + 0.5 * own);
+      above += own;
+      const double K0 = s.K0 > 0 ? s.K0 : s.nu / (1 - s.nu);
+      for (int a = 0; a < 3; ++a) sigma(i, a) = Real(K0 * sv);  // xx, yy, zz
+      sigma(i, D - 1) = Real(sv);
+    }
+  }
+  Kokkos::deep_copy(P_.sigma, sigma);
 }
 
 template <int D>
-void Simulation<D>::evaluate_forces() {
+void Simulation<D>::evaluate_forces(double t) {
+  // gravity ramp: g grows linearly to its value over ramp_time, damped until damping_until
+  if (case_.initial_stress == InitialStress::GravityRamp) {
+    const double f = std::min(1.0, t / case_.ramp_time);
+    for (int a = 0; a < D; ++a) prm_.gravity[a] = Real(f * case_.gravity[a]);
+    prm_.damping = Real(t < case_.damping_until ? case_.damping : 0.0);
+  }
   build_cell_list(grid_, P_.x, P_.n);
   extrapolate_wall_state(P_, grid_, fluids_, walls_, prm_);
+  compute_artificial_stress(P_, soils_);
   compute_fluid_rates(P_, grid_, fluids_, prm_);
+  compute_soil_rates(P_, grid_, soils_, walls_, prm_);
 }
 
 template <int D>
@@ -162,7 +266,7 @@ void Simulation<D>::initialise() {
   build_cell_list(grid_, P_.x, P_.n);
   reorder_by_cell(P_, grid_);
   update_fluid_pressure(P_, fluids_);
-  evaluate_forces();
+  evaluate_forces(time_);
   check_state();
 }
 
@@ -172,9 +276,9 @@ void Simulation<D>::advance(double dt) {
     build_cell_list(grid_, P_.x, P_.n);  // cells of the current state, so restarts reorder alike
     reorder_by_cell(P_, grid_);
   }
-  predict(P_, grid_, fluids_, Real(dt));
-  evaluate_forces();
-  correct(P_, grid_, fluids_, Real(dt));
+  predict(P_, grid_, fluids_, soils_, Real(dt));
+  evaluate_forces(time_ + 0.5 * dt);
+  correct(P_, grid_, fluids_, soils_, Real(dt));
   time_ += dt;
   ++step_;
   check_state();
@@ -183,24 +287,25 @@ void Simulation<D>::advance(double dt) {
 template <int D>
 double Simulation<D>::next_dt() const {
   const double h = prm_.kernel.h;
-  double dt = case_.cfl * h / (c_max_ + scan_.v_max);                    // acoustic CFL
+  double dt = case_.cfl * h / (c_max_ + scan_.v_max);                    // acoustic / elastic CFL
   if (scan_.a_max > 0) dt = std::min(dt, case_.cfl * std::sqrt(h / scan_.a_max));  // force
-  // viscous: 0.125 h^2 / nu with the artificial viscosity's nu = alpha h c0 / (2 (D + 2))
-  if (case_.alpha > 0) dt = std::min(dt, 0.125 * h * h / (case_.alpha * h * c_max_ / (2 * (D + 2))));
+  // viscous: 0.125 h^2 / nu with the artificial viscosity's nu = alpha h c / (2 (D + 2))
+  if (visc_max_ > 0) dt = std::min(dt, 0.125 * h * h / (visc_max_ * h / (2 * (D + 2))));
   if (case_.dt_max > 0) dt = std::min(dt, case_.dt_max);
   return dt;
 }
 
 template <int D>
 void Simulation<D>::check_state() {
-  scan_ = scan_fluid(P_, grid_);
+  scan_ = scan_particles(P_, grid_);
   if (scan_.bad < 0) return;
   const int i = scan_.bad;
   auto xi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(P_.x, i, Kokkos::ALL));
   auto vi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(P_.v, i, Kokkos::ALL));
   auto ri = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(P_.rho, i));
   std::ostringstream s;
-  s << "step " << step_ << " (t = " << time_ << " s): fluid particle " << i << " went bad: x = (";
+  s << "step " << step_ << " (t = " << time_ << " s): " << (i < P_.soil_end() ? "soil" : "fluid")
+    << " particle " << i << " went bad: x = (";
   for (int a = 0; a < D; ++a) s << (a ? ", " : "") << xi(a);
   s << "), v = (";
   for (int a = 0; a < D; ++a) s << (a ? ", " : "") << vi(a);
@@ -215,17 +320,23 @@ void Simulation<D>::check_state() {
 
 template <int D>
 std::vector<double> Simulation<D>::probe_values() {
-  if (probe_points_.extent(0) > 0) {
+  if (probe_points_.extent(0) > 0 || stress_points_.extent(0) > 0) {
     build_cell_list(grid_, P_.x, P_.n);  // the last list was built at the predicted positions
     probe_pressure(P_, grid_, prm_.kernel, probe_points_, probe_out_);
+    if (P_.soil_fields) probe_stress(P_, grid_, prm_.kernel, stress_points_, stress_components_, stress_out_);
   }
   auto ph = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), probe_out_);
+  auto sh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stress_out_);
   std::vector<double> out;
-  int k = 0;
+  int kp = 0, ks = 0;
   for (const auto& pr : case_.probes) {
+    const int b = pr.soil ? P_.soil_begin() : P_.fluid_begin(), e = pr.soil ? P_.soil_end() : P_.fluid_end();
     switch (pr.type) {
-      case ProbeType::Pressure: out.push_back(ph(k++)); break;
-      case ProbeType::Front: out.push_back(fluid_max_coordinate(P_, 0)); break;
+      case ProbeType::Pressure: out.push_back(ph(kp++)); break;
+      case ProbeType::Stress: out.push_back(sh(ks++)); break;
+      case ProbeType::Front: out.push_back(max_coordinate(P_, b, e, pr.axis)); break;
+      case ProbeType::KineticEnergy: out.push_back(kinetic_energy(P_, b, e)); break;
+      case ProbeType::Volume: out.push_back(particle_volume(P_, b, e)); break;
       case ProbeType::Surface:
         out.push_back(surface_elevation(P_, Real(pr.x), prm_.kernel.h, Real(0.5 * case_.dp)));
         break;
@@ -243,6 +354,20 @@ void to_host(const VectorView<D>& v, int n, std::vector<Real>& out) {
   out.assign(3 * std::size_t(n), Real(0));
   for (int i = 0; i < n; ++i)
     for (int d = 0; d < D; ++d) out[3 * i + d] = h(i, d);
+}
+// Tensors: storage order xx yy zz xy xz yz -> XDMF Tensor6 order xx xy xz yy yz zz.
+constexpr int tensor6_order[6] = {0, 3, 4, 1, 5, 2};
+void to_host(const TensorView& v, int n, std::vector<Real>& out) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
+  out.assign(6 * std::size_t(n), Real(0));
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 6; ++k) out[6 * i + k] = h(i, tensor6_order[k]);
+}
+void from_host(const std::vector<Real>& in, int n, const TensorView& v) {
+  auto h = Kokkos::create_mirror_view(v);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 6; ++k) h(i, tensor6_order[k]) = in[6 * i + k];
+  Kokkos::deep_copy(v, h);
 }
 template <class T>
 void to_host(const Kokkos::View<T*>& v, int n, std::vector<T>& out) {
@@ -275,6 +400,13 @@ void for_each_snapshot_field(Parts& P, Snap& s, F&& f) {
   f(P.p, s.p);
   f(P.mat, s.material);
   f(P.kind, s.kind);
+  if (P.soil_fields) {
+    f(P.sigma, s.stress);
+    f(P.dsigma, s.stress_rate);
+    f(P.eps_p, s.plastic_strain);
+    f(P.deps_p, s.plastic_strain_rate);
+    f(P.X, s.reference);
+  }
 }
 
 }  // namespace
@@ -303,6 +435,9 @@ void Simulation<D>::restore(const SnapshotData& s) {
   int n_wall = 0;
   for (int i = 0; i < n; ++i) n_wall += s.kind[i] == int(Kind::Wall);
   if (n_wall != P_.n_wall) throw InputError("snapshot's wall particle count differs from the case's");
+  if (s.has_soil() != P_.soil_fields)
+    throw InputError(std::string("the snapshot ") + (s.has_soil() ? "holds" : "lacks") +
+                     " soil fields but the case " + (P_.soil_fields ? "has" : "has no") + " soil");
   for_each_snapshot_field(P_, s, [n](const auto& view, const auto& vec) { from_host(vec, n, view); });
   time_ = s.time;
   step_ = s.step;

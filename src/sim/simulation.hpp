@@ -8,6 +8,7 @@
 #include "core/materials.hpp"
 #include "core/particles.hpp"
 #include "diagnostics/step_scan.hpp"
+#include "geometry/fill.hpp"
 #include "io/snapshot.hpp"
 #include "neighbour/cell_grid.hpp"
 #include "sph/sph_params.hpp"
@@ -38,9 +39,10 @@ class Simulation {
   long step() const { return step_; }
   int particles() const { return P_.n; }
   int walls() const { return P_.n_wall; }
-  int fluid() const { return P_.n - P_.n_wall; }
+  int soil() const { return P_.n_soil; }
+  int fluid() const { return P_.n - P_.n_wall - P_.n_soil; }
   double smoothing_length() const { return prm_.kernel.h; }
-  double sound_speed() const { return c_max_; }
+  double sound_speed() const { return c_max_; }  // largest of the fluids' c0 and the soils' P-wave speed
   const StepScan& scan() const { return scan_; }
   const Case& config() const { return case_; }
   // Speed of sound each fluid ended up with (given, or 10 x the expected maximum speed).
@@ -52,21 +54,29 @@ class Simulation {
   const SphParams<D>& sph_params() const { return prm_; }
   const FluidTable& fluid_table() const { return fluids_; }
   const WallTable& wall_table() const { return walls_; }
+  const SoilTable& soil_table() const { return soils_; }
+  // P-wave speed sqrt((K + 4G/3) / rho) of each soil.
+  const std::vector<double>& soil_wave_speeds() const { return c_soil_; }
 
  private:
-  // Neighbour build, wall extrapolation and force evaluation on the current positions.
-  void evaluate_forces();
-  void check_state();  // scan the fluid; throw RunError on the first bad particle
+  // Neighbour build, wall extrapolation and force evaluation on the current positions, with
+  // gravity (and damping) of time t.
+  void evaluate_forces(double t);
+  void check_state();  // scan soil and fluid; throw RunError on the first bad particle
+  void set_initial_stress(const HostParticles& hp);  // geostatic sigma of the soil (host, once)
 
   Case case_;
   Particles<D> P_;
   CellGrid<D> grid_;
   FluidTable fluids_;
   WallTable walls_;
+  SoilTable soils_;
   SphParams<D> prm_;
-  VectorView<D> probe_points_;
-  ScalarView probe_out_;
-  std::vector<double> c0_;
+  VectorView<D> probe_points_, stress_points_;
+  IntView stress_components_;
+  ScalarView probe_out_, stress_out_;
+  std::vector<double> c0_, c_soil_;
+  double visc_max_ = 0;  // largest alpha c over the materials (viscous time step)
   double c_max_ = 0;
   double time_ = 0;
   long step_ = 0;

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "case/case.hpp"
+#include "core/particles.hpp"
 #include "io/snapshot.hpp"
 #include "sim/run.hpp"
 
@@ -27,16 +28,16 @@ TEST(StillWater, HydrostaticPressureAfterSettling) {
   // Mass: same particles, same masses, bit for bit.
   double m0 = 0, m1 = 0;
   for (std::size_t i = 0; i < first.size(); ++i)
-    if (first.kind[i] == 1) m0 += first.m[i];
+    if (first.kind[i] == int(Kind::Fluid)) m0 += first.m[i];
   for (std::size_t i = 0; i < last.size(); ++i)
-    if (last.kind[i] == 1) m1 += last.m[i];
+    if (last.kind[i] == int(Kind::Fluid)) m1 += last.m[i];
   EXPECT_EQ(m0, m1);
 
   // Row-averaged pressure against rho g (H - z), rows below the top two layers.
   std::map<int, std::pair<double, int>> rows;
   double vmax = 0;
   for (std::size_t i = 0; i < last.size(); ++i) {
-    if (last.kind[i] != 1) continue;
+    if (last.kind[i] != int(Kind::Fluid)) continue;
     const double z = last.x[3 * i + 1];
     vmax = std::max(vmax, std::hypot(double(last.v[3 * i]), double(last.v[3 * i + 1])));
     const int row = int(std::floor(z / dp));

@@ -48,7 +48,10 @@ SymTensor from_principal(const double l[3], const double R[3][3]) {  // R diag(l
 void random_rotation(std::mt19937& rng, double R[3][3]) {
   std::normal_distribution<double> n(0, 1);
   double q[4], norm = 0;
-  for (double& x : q) norm += (x = n(rng)) * x;
+  for (double& x : q) {
+    x = n(rng);
+    norm += x * x;
+  }
   for (double& x : q) x /= std::sqrt(norm);
   const double w = q[0], x = q[1], y = q[2], z = q[3];
   const double r[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},

@@ -1,0 +1,150 @@
+#include "soil/soil_rates.hpp"
+
+#include "soil/artificial_stress.hpp"
+#include "soil/jaumann_stress_rate.hpp"
+#include "soil/stress_force.hpp"
+#include "soil/velocity_gradient.hpp"
+#include "sph/artificial_viscosity.hpp"
+#include "sph/continuity.hpp"
+
+namespace geosph {
+
+template <int D>
+struct ArtificialStress {
+  TensorView sigma, R;
+  ScalarView rho;
+  IntView mat;
+  SoilTable soils;
+
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    const Real eps = soils(mat(i)).as_epsilon;
+    const SymTensor r = eps > Real(0) ? artificial_stress<D>(load_tensor(sigma, i), rho(i), eps)
+                                      : SymTensor::zero();
+    store_tensor(R, i, r);
+  }
+};
+
+template <int D>
+void compute_artificial_stress(const Particles<D>& P, const SoilTable& soils) {
+  if (P.soil_end() <= P.soil_begin()) return;
+  Kokkos::parallel_for("geosph::soil::artificial_stress",
+                       Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
+                       ArtificialStress<D>{P.sigma, P.R, P.rho, P.mat, soils});
+}
+
+template <int D>
+struct SoilRates {
+  Particles<D> P;
+  CellGrid<D> grid;
+  SoilTable soils;
+  WallTable walls;
+  SphParams<D> prm;
+
+  KOKKOS_INLINE_FUNCTION static bool nonzero(const SymTensor& t) {
+    return t.xx != Real(0) || t.yy != Real(0) || t.zz != Real(0) || t.xy != Real(0) ||
+           t.xz != Real(0) || t.yz != Real(0);
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    const Vec<D> x_i = load<D>(P.x, i);
+    const Vec<D> v_i = load<D>(P.v, i);
+    const Real rho_i = P.rho(i), inv_rho_i = Real(1) / rho_i;
+    const SoilMaterial s_i = soils(P.mat(i));
+    const SymTensor sig_i = load_tensor(P.sigma, i);
+    const SymTensor R_i = load_tensor(P.R, i);
+    const bool tension_i = nonzero(R_i);
+    SphParams<D> visc = prm;  // Monaghan coefficients of this soil
+    visc.alpha = s_i.alpha;
+    visc.beta = s_i.beta;
+    Real drho = 0;
+    Vec<D> acc = Vec<D>::zero(), acc_wall = Vec<D>::zero(), wall_grad = Vec<D>::zero();
+    Real wall_W = -1;
+    int wall_mat = -1;
+    VelocityGradientSum<D> vg = VelocityGradientSum<D>::zero();
+    grid.for_each_neighbour(x_i, i, [&](int j, const Vec<D>& r_ij, Real r) GEOSPH_INLINE_LAMBDA {
+      const int kind_j = P.kind(j);
+      if (kind_j == int(Kind::Fluid)) return;
+      const bool wall = kind_j == int(Kind::Wall);
+      const Real F = prm.kernel.dWdr_over_r(r);
+      const Vec<D> gradW = F * r_ij;
+      const Real m_j = P.m(j);
+      // walls have no soil density: they mirror the soil particle's (and carry V_j = m_j / rho_j)
+      const Real rho_j = wall ? rho_i : P.rho(j);
+      const Real V_j = m_j / P.rho(j);
+      const Real m_eff = V_j * rho_j;  // = m_j for soil; the mirrored mass for walls
+      const Vec<D> v_j = load<D>(P.v, j);
+      drho += continuity_term(m_eff, v_i - v_j, gradW);  // walls: their own velocity
+      const Vec<D> vv_j = wall ? load<D>(P.vg, j) : v_j;  // walls: slip-law velocity
+      vg.add(V_j, vv_j - v_i, r_ij, gradW);
+      const SymTensor sig_j = load_tensor(P.sigma, j);
+      Vec<D> f = stress_acceleration<D>(m_eff, inv_rho_i / rho_j, sig_i + sig_j, gradW);
+      if (!wall) {
+        const SymTensor R_j = load_tensor(P.R, j);
+        if (tension_i || nonzero(R_j))
+          f += artificial_stress_acceleration<D>(m_eff, R_i + R_j, prm.kernel.W(r) / prm.W_dp, s_i.as_n,
+                                                  gradW);
+      }
+      f += viscous_acceleration(visc, m_eff, s_i.c_p, Real(0.5) * (rho_i + rho_j), v_i - vv_j, r_ij, r,
+                                gradW);
+      if (wall) {
+        acc_wall += f;
+        wall_grad += V_j * gradW;
+        const Real W = prm.kernel.W(r);
+        if (W > wall_W) {
+          wall_W = W;
+          wall_mat = P.mat(j);
+        }
+      } else {
+        acc += f;
+      }
+    });
+    if (wall_mat >= 0) acc += limited_wall_traction(acc_wall, wall_grad, walls(wall_mat));
+    acc += prm.gravity;
+    if (prm.damping > Real(0)) acc -= prm.damping * v_i;
+    const VelocityGradient L = vg.gradient(prm.gradient_correction);
+    const SymTensor rate = jaumann_stress_rate(sig_i, L, s_i.el, s_i.yield);
+    // equivalent plastic strain rate sqrt(2/3 e_p : e_p) = lambda' / sqrt(3) (deviatoric flow)
+    const Real lam = plastic_multiplier(sig_i, L.strain_rate(), s_i.el, s_i.yield);
+    P.drho(i) = drho;
+    store<D>(P.a, i, acc);
+    store_tensor(P.dsigma, i, rate);
+    P.deps_p(i) = lam * Real(0.5773502691896258);
+  }
+
+  // The walls' pull on particle i split along the wall normal n (from the walls into the soil,
+  // the direction of -sum V_j grad W over wall neighbours): the normal part is kept, the shear part
+  // is dropped (free-slip), capped at mu x the compressive normal part (friction) or kept (no-slip).
+  KOKKOS_INLINE_FUNCTION static Vec<D> limited_wall_traction(const Vec<D>& f, const Vec<D>& grad,
+                                                             const WallMaterial& wm) {
+    if (wm.slip == WallSlip::NoSlip) return f;
+    const Real g2 = dot(grad, grad);
+    if (!(g2 > Real(0))) return f;
+    const Vec<D> n = (Real(-1) / math::sqrt(g2)) * grad;
+    const Real fn = dot(f, n);
+    Vec<D> ft = f - fn * n;
+    Real scale = 0;
+    if (wm.slip == WallSlip::Friction) {
+      const Real t = math::sqrt(dot(ft, ft)), limit = wm.friction * math::max(fn, Real(0));
+      scale = t > limit ? limit / t : Real(1);
+    }
+    return fn * n + scale * ft;
+  }
+};
+
+template <int D>
+void compute_soil_rates(const Particles<D>& P, const CellGrid<D>& grid, const SoilTable& soils,
+                        const WallTable& walls, const SphParams<D>& prm) {
+  if (P.soil_end() <= P.soil_begin()) return;
+  Kokkos::parallel_for("geosph::soil::rates",
+                       Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.soil_begin(), P.soil_end()),
+                       SoilRates<D>{P, grid, soils, walls, prm});
+}
+
+template void compute_artificial_stress<2>(const Particles<2>&, const SoilTable&);
+template void compute_artificial_stress<3>(const Particles<3>&, const SoilTable&);
+template void compute_soil_rates<2>(const Particles<2>&, const CellGrid<2>&, const SoilTable&,
+                                    const WallTable&, const SphParams<2>&);
+template void compute_soil_rates<3>(const Particles<3>&, const CellGrid<3>&, const SoilTable&,
+                                    const WallTable&, const SphParams<3>&);
+
+}  // namespace geosph

@@ -1,0 +1,24 @@
+// Launchers for the elasto-plastic soil (Bui et al. 2008, seed 000), each over the soil range:
+//  - compute_artificial_stress: R_i of every soil particle from its current stress (principal
+//    frame: closed form in 2D, Jacobi in 3D), stored so the momentum gather reads R_j;
+//  - compute_soil_rates: one gather per soil particle giving the density rate (continuity), the
+//    acceleration (stress divergence, artificial stress, Monaghan viscosity, gravity, wall
+//    traction limited by the wall's slip law), and the stress rate (Jaumann + Hooke + plastic)
+//    from the SPH velocity gradient. Each particle writes only itself.
+// Soil sees walls and soil; it does not see fluid (soil-water coupling is a later issue).
+#pragma once
+#include "core/materials.hpp"
+#include "core/particles.hpp"
+#include "neighbour/cell_grid.hpp"
+#include "sph/sph_params.hpp"
+
+namespace geosph {
+
+template <int D>
+void compute_artificial_stress(const Particles<D>& P, const SoilTable& soils);
+
+template <int D>
+void compute_soil_rates(const Particles<D>& P, const CellGrid<D>& grid, const SoilTable& soils,
+                        const WallTable& walls, const SphParams<D>& prm);
+
+}  // namespace geosph

@@ -1,0 +1,89 @@
+// SPH velocity gradient of seed 000 (Bui et al. 2008), with the optional kernel-gradient
+// correction of Bonet & Lok (1999):
+//   G_ab = sum_j V_j (v_j - v_i)_a d_b W_ij,   M_ab = sum_j V_j (x_j - x_i)_a d_b W_ij,
+//   standard:  L = G         (exact for linear fields only where M = I: a full, regular support)
+//   corrected: L = G M^-1    (exact for linear fields wherever M is invertible: also at free
+//                             surfaces and walls, and with any kernel or h/dp)
+// Both sums come from the same neighbour loop, so the correction costs no extra pass.
+// L_ab = d v_a / d x_b; plane strain leaves row and column 2 zero.
+#pragma once
+#include "core/compat.hpp"
+#include "core/vec.hpp"
+#include "soil/jaumann_stress_rate.hpp"
+
+namespace geosph {
+
+template <int D>
+struct VelocityGradientSum {
+  Real G[D][D];
+  Real M[D][D];
+
+  KOKKOS_INLINE_FUNCTION static VelocityGradientSum zero() {
+    VelocityGradientSum s;
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) s.G[a][b] = s.M[a][b] = Real(0);
+    return s;
+  }
+
+  // One neighbour: V_j its volume, v_ji = v_j - v_i, r_ij = x_i - x_j.
+  KOKKOS_INLINE_FUNCTION void add(Real V_j, const Vec<D>& v_ji, const Vec<D>& r_ij, const Vec<D>& gradW) {
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) {
+        G[a][b] += V_j * v_ji[a] * gradW[b];
+        M[a][b] -= V_j * r_ij[a] * gradW[b];
+      }
+  }
+
+  // L = G M^-1 (corrected) or G; a near-singular M (a particle with too few neighbours to span
+  // the space) falls back to the standard form.
+  KOKKOS_INLINE_FUNCTION VelocityGradient gradient(bool corrected) const {
+    Real Minv[D][D];
+    bool use = corrected;
+    if (use) use = invert(Minv);
+    VelocityGradient out;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) out.L[a][b] = Real(0);
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) {
+        if (!use) {
+          out.L[a][b] = G[a][b];
+          continue;
+        }
+        Real t = 0;
+        for (int c = 0; c < D; ++c) t += G[a][c] * Minv[c][b];
+        out.L[a][b] = t;
+      }
+    return out;
+  }
+
+  KOKKOS_INLINE_FUNCTION bool invert(Real (&Minv)[D][D]) const {
+    Real tr = 0;
+    for (int a = 0; a < D; ++a) tr += M[a][a];
+    if (!(tr > Real(0))) return false;
+    const Real scale = tr / Real(D);  // ~1 for a full support
+    if constexpr (D == 2) {
+      const Real det = M[0][0] * M[1][1] - M[0][1] * M[1][0];
+      if (!(det > Real(0.05) * scale * scale)) return false;
+      const Real id = Real(1) / det;
+      Minv[0][0] = M[1][1] * id;
+      Minv[0][1] = -M[0][1] * id;
+      Minv[1][0] = -M[1][0] * id;
+      Minv[1][1] = M[0][0] * id;
+    } else {
+      Real C[3][3];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          const int a1 = (a + 1) % 3, a2 = (a + 2) % 3, b1 = (b + 1) % 3, b2 = (b + 2) % 3;
+          C[a][b] = M[a1][b1] * M[a2][b2] - M[a1][b2] * M[a2][b1];  // cofactor
+        }
+      const Real det = M[0][0] * C[0][0] + M[0][1] * C[0][1] + M[0][2] * C[0][2];
+      if (!(det > Real(0.05) * scale * scale * scale)) return false;
+      const Real id = Real(1) / det;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) Minv[a][b] = C[b][a] * id;
+    }
+    return true;
+  }
+};
+
+}  // namespace geosph
