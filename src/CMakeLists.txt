@@ -7,7 +7,8 @@ add_library(geosph_core STATIC
   io/text_files.cpp
   io/snapshot.cpp
   sim/simulation.cpp
-  sim/run.cpp)
+  sim/run.cpp
+  sim/soil_report.cpp)
 target_include_directories(geosph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(geosph_core PUBLIC geosph_kernels tomlplusplus::tomlplusplus ${HDF5_C_LIBRARIES})
 

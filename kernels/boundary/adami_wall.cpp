@@ -19,6 +19,7 @@ struct AdamiWall {
     const WallMaterial wm = walls(P.mat(w));
     Real sumW = 0, sumPW = 0, sumWs = 0, sumWall = 0;
     Vec<D> sumRhoRW = Vec<D>::zero(), sumRhoRWs = Vec<D>::zero(), sumVW = Vec<D>::zero();
+    Vec<D> sumGrad = Vec<D>::zero();  // points from the wall into the fluid / soil
     SymTensor sumSigW = SymTensor::zero();
     grid.for_each_neighbour(x_w, w, [&](int j, const Vec<D>& r_wj, Real r) GEOSPH_INLINE_LAMBDA {
       const int kind_j = P.kind(j);
@@ -26,6 +27,7 @@ struct AdamiWall {
       const Real W = prm.kernel.W(r);
       sumWall += W;
       sumVW += W * load<D>(P.v, j);
+      sumGrad += (P.m(j) / P.rho(j) * prm.kernel.dWdr_over_r(r)) * r_wj;
       if (kind_j == int(Kind::Fluid)) {
         sumW += W;
         sumPW += P.p(j) * W;
@@ -61,7 +63,14 @@ struct AdamiWall {
       store_tensor(P.sigma, w, sig);
     }
     const Vec<D> vt = sumWall > Real(0) ? (Real(1) / sumWall) * sumVW : v_w;
-    const Vec<D> vg = (wm.slip == WallSlip::FreeSlip) ? vt : Real(2) * v_w - vt;
+    Vec<D> vg = Real(2) * v_w - vt;  // no-slip and friction: mirrored
+    if (wm.slip != WallSlip::NoSlip) {
+      // free-slip and friction: the tangential velocity copied, the normal one mirrored (so soil
+      // still feels the wall in its velocity gradient; friction acts as a force, soil/soil_rates)
+      const Real g2 = dot(sumGrad, sumGrad);
+      vg = vt;
+      if (g2 > Real(0)) vg += (Real(2) * dot(v_w - vt, sumGrad) / g2) * sumGrad;
+    }
     store<D>(P.vg, w, vg);
   }
 };

@@ -2,13 +2,14 @@
 // each wall particle w takes from the fluid f around it (Shepard weights W_wf)
 //   p_w  = [sum_f p_f W_wf + (g - a_w) . sum_f rho_f (x_w - x_f) W_wf] / sum_f W_wf,
 //   rho_w = Tait inverse of p_w,
-//   v~_w = sum_f v_f W_wf / sum_f W_wf;  viscous velocity 2 v_w - v~_w (no-slip) or v~_w (free-slip).
+//   v~_w = sum_f v_f W_wf / sum_f W_wf;  viscous velocity 2 v_w - v~_w (no-slip) or v~_w with
+//   its normal part mirrored (free-slip; the normal n along sum_f V_f grad_w W_wf).
 // p_w is clamped at zero so walls never pull fluid (no tensile wall pressure).
 // Soil walls take the same approach for the stress tensor (GeoSPH's choice, see README "Soil"):
 //   sigma_w = sum_s sigma_s W_ws / sum_s W_ws - [(g - a_w) . sum_s rho_s (x_w - x_s) W_ws / sum_s W_ws] I,
 // so a wall under a soil column carries its weight (sigma_yy grows with depth into the wall), and
-// the wall velocity is mirrored (no-slip and friction: 2 v_w - v~_w) or copied (free-slip: v~_w)
-// from the soil and fluid around it. Friction limits the wall's shear traction in the soil gather.
+// the wall velocity is mirrored (no-slip: 2 v_w - v~_w) or mirrored in its normal
+// part only (free-slip and friction), from the soil and fluid around it. Friction limits the wall's shear traction in the soil gather.
 #pragma once
 #include "core/materials.hpp"
 #include "core/particles.hpp"

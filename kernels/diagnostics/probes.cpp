@@ -61,6 +61,56 @@ Real max_coordinate(const Particles<D>& P, int begin, int end, int axis) {
   return best;
 }
 
+namespace detail {
+template <int D>
+KOKKOS_INLINE_FUNCTION Real soil_fill(const Particles<D>& P, const CellGrid<D>& g, const SmoothingKernel<D>& W,
+                                      int i, const Vec<D>& xi) {
+  Real fill = W.W(Real(0)) * P.m(i) / P.rho(i);
+  g.for_each_neighbour(xi, i, [&](int j, const Vec<D>&, Real r) {
+    if (P.kind(j) == int(Kind::Soil)) fill += W.W(r) * P.m(j) / P.rho(j);
+  });
+  return fill;
+}
+}  // namespace detail
+
+template <int D>
+Real kinetic_energy_bulk(const Particles<D>& P, const CellGrid<D>& grid, const SmoothingKernel<D>& W,
+                         Real min_fill) {
+  Real e = 0;
+  if (P.soil_end() <= P.soil_begin()) return e;
+  const Particles<D> Pc = P;
+  const CellGrid<D> g = grid;
+  Kokkos::parallel_reduce(
+      "geosph::diagnostics::kinetic_energy_bulk", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
+      KOKKOS_LAMBDA(int i, Real& sum) {
+        const Vec<D> xi = load<D>(Pc.x, i);
+        if (detail::soil_fill(Pc, g, W, i, xi) < min_fill) return;
+        Real v2 = 0;
+        for (int d = 0; d < D; ++d) v2 += Pc.v(i, d) * Pc.v(i, d);
+        sum += Real(0.5) * Pc.m(i) * v2;
+      },
+      e);
+  return e;
+}
+
+template <int D>
+Real max_coordinate_bulk(const Particles<D>& P, const CellGrid<D>& grid, const SmoothingKernel<D>& W,
+                         int axis, Real min_fill) {
+  Real best = -std::numeric_limits<Real>::infinity();
+  if (P.soil_end() <= P.soil_begin()) return best;
+  const Particles<D> Pc = P;
+  const CellGrid<D> g = grid;
+  Kokkos::parallel_reduce(
+      "geosph::diagnostics::max_coordinate_bulk", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
+      KOKKOS_LAMBDA(int i, Real& m) {
+        const Vec<D> xi = load<D>(Pc.x, i);
+        if (!(xi[axis] > m)) return;
+        if (detail::soil_fill(Pc, g, W, i, xi) >= min_fill) m = xi[axis];
+      },
+      Kokkos::Max<Real>(best));
+  return best;
+}
+
 template <int D>
 Real kinetic_energy(const Particles<D>& P, int begin, int end) {
   Real e = 0;
@@ -115,6 +165,12 @@ template void probe_stress<3>(const Particles<3>&, const CellGrid<3>&, const Smo
                               const VectorView<3>&, const IntView&, const ScalarView&);
 template Real max_coordinate<2>(const Particles<2>&, int, int, int);
 template Real max_coordinate<3>(const Particles<3>&, int, int, int);
+template Real max_coordinate_bulk<2>(const Particles<2>&, const CellGrid<2>&, const SmoothingKernel<2>&,
+                                     int, Real);
+template Real max_coordinate_bulk<3>(const Particles<3>&, const CellGrid<3>&, const SmoothingKernel<3>&,
+                                     int, Real);
+template Real kinetic_energy_bulk<2>(const Particles<2>&, const CellGrid<2>&, const SmoothingKernel<2>&, Real);
+template Real kinetic_energy_bulk<3>(const Particles<3>&, const CellGrid<3>&, const SmoothingKernel<3>&, Real);
 template Real kinetic_energy<2>(const Particles<2>&, int, int);
 template Real kinetic_energy<3>(const Particles<3>&, int, int);
 template Real particle_volume<2>(const Particles<2>&, int, int);

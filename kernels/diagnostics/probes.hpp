@@ -23,6 +23,18 @@ void probe_stress(const Particles<D>& P, const CellGrid<D>& grid, const Smoothin
 template <int D>
 Real max_coordinate(const Particles<D>& P, int begin, int end, int axis);
 
+// As max_coordinate over the soil, counting only particles in the bulk: those whose kernel is at
+// least `min_fill` full of soil (Shepard sum sum_j V_j W_ij; ~1 inside, ~0.5 at a free surface,
+// less for particles strayed ahead of a deposit).
+template <int D>
+Real max_coordinate_bulk(const Particles<D>& P, const CellGrid<D>& grid, const SmoothingKernel<D>& W,
+                         int axis, Real min_fill);
+
+// Kinetic energy of the soil particles in the bulk (as above).
+template <int D>
+Real kinetic_energy_bulk(const Particles<D>& P, const CellGrid<D>& grid, const SmoothingKernel<D>& W,
+                         Real min_fill);
+
 // Kinetic energy sum m v^2 / 2 and volume sum m / rho over [begin, end).
 template <int D>
 Real kinetic_energy(const Particles<D>& P, int begin, int end);

@@ -59,7 +59,7 @@ struct SoilRates {
     Real drho = 0;
     Vec<D> acc = Vec<D>::zero(), acc_wall = Vec<D>::zero(), wall_grad = Vec<D>::zero();
     Real wall_W = -1;
-    int wall_mat = -1;
+    int wall_mat = -1, wall_near = -1;
     VelocityGradientSum<D> vg = VelocityGradientSum<D>::zero();
     grid.for_each_neighbour(x_i, i, [&](int j, const Vec<D>& r_ij, Real r) GEOSPH_INLINE_LAMBDA {
       const int kind_j = P.kind(j);
@@ -93,14 +93,15 @@ struct SoilRates {
         if (W > wall_W) {
           wall_W = W;
           wall_mat = P.mat(j);
+          wall_near = j;
         }
       } else {
         acc += f;
       }
     });
-    if (wall_mat >= 0) acc += limited_wall_traction(acc_wall, wall_grad, walls(wall_mat));
     acc += prm.gravity;
     if (prm.damping > Real(0)) acc -= prm.damping * v_i;
+    if (wall_mat >= 0) acc += wall_traction(i, acc, acc_wall, wall_grad, walls(wall_mat), wall_near);
     const VelocityGradient L = vg.gradient(prm.gradient_correction);
     const SymTensor rate = jaumann_stress_rate(sig_i, L, s_i.el, s_i.yield);
     // equivalent plastic strain rate sqrt(2/3 e_p : e_p) = lambda' / sqrt(3) (deviatoric flow)
@@ -111,23 +112,33 @@ struct SoilRates {
     P.deps_p(i) = lam * Real(0.5773502691896258);
   }
 
-  // The walls' pull on particle i split along the wall normal n (from the walls into the soil,
-  // the direction of -sum V_j grad W over wall neighbours): the normal part is kept, the shear part
-  // is dropped (free-slip), capped at mu x the compressive normal part (friction) or kept (no-slip).
-  KOKKOS_INLINE_FUNCTION static Vec<D> limited_wall_traction(const Vec<D>& f, const Vec<D>& grad,
-                                                             const WallMaterial& wm) {
+  // The walls' force on particle i (per unit mass) split along the wall normal n (from the walls
+  // into the soil: the direction of -sum V_j grad W over wall neighbours). No-slip keeps all of it
+  // (the wall's shear comes from the soil stress it mirrors). Free-slip keeps the normal part.
+  // Friction keeps the normal part and adds Coulomb friction against the sliding velocity
+  // relative to the nearest wall particle: the tangential acceleration that would stop the
+  // particle over this step (from its start-of-step velocity v0 and the other forces a_other),
+  // capped at mu x the wall's compressive normal acceleration.
+  KOKKOS_INLINE_FUNCTION Vec<D> wall_traction(int i, const Vec<D>& a_other, const Vec<D>& f,
+                                              const Vec<D>& grad, const WallMaterial& wm, int w) const {
     if (wm.slip == WallSlip::NoSlip) return f;
     const Real g2 = dot(grad, grad);
     if (!(g2 > Real(0))) return f;
     const Vec<D> n = (Real(-1) / math::sqrt(g2)) * grad;
     const Real fn = dot(f, n);
-    Vec<D> ft = f - fn * n;
-    Real scale = 0;
+    Vec<D> out = fn * n;
     if (wm.slip == WallSlip::Friction) {
-      const Real t = math::sqrt(dot(ft, ft)), limit = wm.friction * math::max(fn, Real(0));
-      scale = t > limit ? limit / t : Real(1);
+      const Vec<D> a_tot = a_other + out;
+      Vec<D> u = a_tot - dot(a_tot, n) * n;  // tangential demand
+      if (prm.dt > Real(0)) {
+        Vec<D> vr = load<D>(P.v0, i) - load<D>(P.v, w);
+        vr -= dot(vr, n) * n;
+        u += (Real(1) / prm.dt) * vr;
+      }
+      const Real um = math::sqrt(dot(u, u)), limit = wm.friction * math::max(fn, Real(0));
+      out -= (um > limit ? limit / um : Real(1)) * u;
     }
-    return fn * n + scale * ft;
+    return out;
   }
 };
 

@@ -22,6 +22,7 @@ struct SphParams {
   Real W_dp = 1;                   // W at the initial spacing: f_ij = W(r_ij) / W(dp) (artificial stress)
   bool gradient_correction = true; // velocity gradient with the kernel-gradient correction (Bonet & Lok 1999)
   Real damping = 0;                // 1/s: soil acceleration -= damping v (gravity-ramp initialisation)
+  Real dt = 0;                     // the step being taken (Coulomb friction at soil walls); 0 at start
 };
 
 static_assert(std::is_trivially_copyable<SphParams<2>>::value, "device struct must be POD");

@@ -62,6 +62,7 @@ struct ProbeSpec {
   double x = 0;               // surface: horizontal position
   bool soil = false;          // front, kinetic_energy, volume: of the soil (else the fluid)
   int axis = 0;               // front: which coordinate
+  double min_fill = 0;        // front of soil: only particles whose kernel is this full (0 = all)
 };
 
 enum class InitialStress { None, Geostatic, GravityRamp };

@@ -16,6 +16,7 @@
 #include "io/snapshot.hpp"
 #include "io/text_files.hpp"
 #include "sim/simulation.hpp"
+#include "sim/soil_report.hpp"
 #include "util/error.hpp"
 
 namespace fs = std::filesystem;
@@ -105,7 +106,8 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
       const std::string name = e.path().filename().string();
       if ((name.rfind("particles_", 0) == 0 && name.size() > 3 &&
            name.substr(name.size() - 3) == ".h5") ||
-          name == "particles.xdmf" || name == "probes.csv" || name == "summary.json")
+          name == "particles.xdmf" || name == "probes.csv" || name == "summary.json" ||
+          name == "profile.csv")
         fs::remove(e.path(), ec);
     }
     sim.initialise();
@@ -219,6 +221,12 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
     if (r.last_snapshot.empty() || index.empty() || index.back().time != sim.time()) write_snap();
   }
   write_file_atomically((out / "probes.csv").string(), probes_csv(r));
+  if (sim.soil() > 0) {
+    const SoilReport rep = soil_report(c, sim.capture(0));
+    write_file_atomically((out / "profile.csv").string(), rep.profile_csv);
+    r.failure_angle_deg = rep.has_failure_surface ? rep.failure_angle_deg : -1;
+    if (!opt.quiet) std::cerr << "geosph: " << rep.message << "; final profile in profile.csv\n";
+  }
 
   std::ostringstream j;
   j << std::setprecision(10) << "{\n"
@@ -230,8 +238,9 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
     << "  \"steps\": " << r.steps << ",\n"
     << "  \"time\": " << r.time << ",\n"
     << "  \"wall_seconds\": " << r.wall_seconds << ",\n"
-    << "  \"particle_steps_per_second\": " << r.particle_steps_per_second << ",\n"
-    << "  \"threads\": " << backend_threads() << ",\n"
+    << "  \"particle_steps_per_second\": " << r.particle_steps_per_second << ",\n";
+  if (sim.soil() > 0) j << "  \"failure_angle_deg\": " << r.failure_angle_deg << ",\n";
+  j << "  \"threads\": " << backend_threads() << ",\n"
     << "  \"backend\": \"" << backend_name() << "\",\n"
     << "  \"precision\": \"" << GEOSPH_PRECISION << "\",\n"
     << "  \"version\": \"" << GEOSPH_VERSION << "\"\n}\n";

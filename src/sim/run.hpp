@@ -22,6 +22,7 @@ struct RunResult {
   int particles = 0;
   double wall_seconds = 0;   // step loop only
   double particle_steps_per_second = 0;
+  double failure_angle_deg = -1;  // soil cases: the failure-surface angle, -1 if none found
   std::vector<std::string> probe_names;
   std::vector<std::vector<double>> probes;  // rows: time, then one value per probe
   std::string last_snapshot;

@@ -277,6 +277,7 @@ void Simulation<D>::advance(double dt) {
     reorder_by_cell(P_, grid_);
   }
   predict(P_, grid_, fluids_, soils_, Real(dt));
+  prm_.dt = Real(dt);
   evaluate_forces(time_ + 0.5 * dt);
   correct(P_, grid_, fluids_, soils_, Real(dt));
   time_ += dt;
@@ -334,8 +335,22 @@ std::vector<double> Simulation<D>::probe_values() {
     switch (pr.type) {
       case ProbeType::Pressure: out.push_back(ph(kp++)); break;
       case ProbeType::Stress: out.push_back(sh(ks++)); break;
-      case ProbeType::Front: out.push_back(max_coordinate(P_, b, e, pr.axis)); break;
-      case ProbeType::KineticEnergy: out.push_back(kinetic_energy(P_, b, e)); break;
+      case ProbeType::Front:
+        if (pr.min_fill > 0) {
+          build_cell_list(grid_, P_.x, P_.n);
+          out.push_back(max_coordinate_bulk(P_, grid_, prm_.kernel, pr.axis, Real(pr.min_fill)));
+        } else {
+          out.push_back(max_coordinate(P_, b, e, pr.axis));
+        }
+        break;
+      case ProbeType::KineticEnergy:
+        if (pr.min_fill > 0) {
+          build_cell_list(grid_, P_.x, P_.n);
+          out.push_back(kinetic_energy_bulk(P_, grid_, prm_.kernel, Real(pr.min_fill)));
+        } else {
+          out.push_back(kinetic_energy(P_, b, e));
+        }
+        break;
       case ProbeType::Volume: out.push_back(particle_volume(P_, b, e)); break;
       case ProbeType::Surface:
         out.push_back(surface_elevation(P_, Real(pr.x), prm_.kernel.h, Real(0.5 * case_.dp)));
