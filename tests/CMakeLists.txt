@@ -19,12 +19,16 @@ endfunction()
 geosph_gtest(unit_neighbour unit/test_neighbour.cpp)
 geosph_gtest(unit_kernels unit/test_kernels.cpp unit/test_particles.cpp)
 geosph_gtest(unit_case unit/test_case.cpp)
-geosph_gtest(unit_soil_kernels unit/test_soil_kernels.cpp unit/test_soil_rates.cpp)
+geosph_gtest(unit_soil_kernels unit/test_soil_kernels.cpp unit/test_soil_rates.cpp unit/test_soil_sph.cpp)
 set_tests_properties(unit_neighbour unit_kernels unit_case unit_soil_kernels PROPERTIES LABELS unit)
 geosph_gtest(regression_still_water regression/test_still_water.cpp)
 geosph_gtest(regression_dam_break regression/test_dam_break.cpp)
 geosph_gtest(regression_restart regression/test_restart.cpp)
+geosph_gtest(regression_soil_wave regression/test_soil_wave.cpp)
+geosph_gtest(regression_soil_at_rest regression/test_soil_at_rest.cpp)
+geosph_gtest(regression_soil_collapse regression/test_soil_collapse.cpp)
 set_tests_properties(regression_still_water regression_dam_break regression_restart
+                     regression_soil_wave regression_soil_at_rest regression_soil_collapse
                      PROPERTIES LABELS regression)
 
 add_test(NAME cli_bad_input

@@ -114,8 +114,11 @@ struct SoilRates {
 
   // The walls' force on particle i (per unit mass) split along the wall normal n (from the walls
   // into the soil: the direction of -sum V_j grad W over wall neighbours). No-slip keeps all of it
-  // (the wall's shear comes from the soil stress it mirrors). Free-slip keeps the normal part.
-  // Friction keeps the normal part and adds Coulomb friction against the sliding velocity
+  // (the wall's shear comes from the soil stress it mirrors). Free-slip keeps the normal part
+  // (keeping all of it, with the slip law only in the wall velocity, went unstable in the at-rest
+  // column). Dropping the tangential part also drops the wall's share of the normal-stress
+  // gradient along the wall: the likely cause of the at-rest column's few-% excess of sigma_v
+  // (README, soil status). Friction keeps the normal part and adds Coulomb friction against the sliding velocity
   // relative to the nearest wall particle: the tangential acceleration that would stop the
   // particle over this step (from its start-of-step velocity v0 and the other forces a_other),
   // capped at mu x the wall's compressive normal acceleration.

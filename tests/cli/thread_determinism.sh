@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The dam break gives bit-identical snapshots and probes with 1 and 2 OpenMP threads, in 2D and in
-# 3D (periodic across the slab's depth).
+# 3D (periodic across the slab's depth); so does the soil column collapse (stress, plastic strain,
+# friction walls and the failure report included).
 # Usage: thread_determinism.sh GEOSPH SOURCE_DIR WORK_DIR
 set -eu
 geosph=$1 src=$2 work=$3
@@ -18,6 +19,13 @@ for dim in 2d 3d; do
     cmp "$f" "$work/$dim-t2/$(basename "$f")"
     n=$((n + 1))
   done
+done
+args=(run cases/column_collapse_2d.toml --set dp=width/25 --set time.end=0.2 --set time.output_every=0.1 --quiet)
+"$geosph" "${args[@]}" --num-threads 1 --out "$work/soil-t1"
+"$geosph" "${args[@]}" --num-threads 2 --out "$work/soil-t2"
+for f in "$work/soil-t1"/particles_*.h5 "$work/soil-t1/probes.csv" "$work/soil-t1/profile.csv"; do
+  cmp "$f" "$work/soil-t2/$(basename "$f")"
+  n=$((n + 1))
 done
 echo "$n files bit-identical between 1 and 2 threads"
 echo "$n passed, 0 failed"
