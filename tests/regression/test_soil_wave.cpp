@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "case/case.hpp"
@@ -16,6 +17,7 @@ namespace {
 
 TEST(SoilWave, ConfinedBarPWaveSpeed) {
   const double L = 0.8, E = 1e6, nu = 0.3, rho = 1800;
+  std::filesystem::create_directories(GEOSPH_TEST_OUTPUT);  // a clean build has no output folder yet
   const std::string path = std::string(GEOSPH_TEST_OUTPUT) + "/soil_wave.toml";
   {
     std::ofstream f(path);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "case/case.hpp"
@@ -17,6 +18,7 @@ namespace {
 
 // A 20 x 10 soil block, dp = 0.01 m, elastic (c = 1 MPa), zero initial stress.
 Case block_case(bool corrected, const std::string& name) {
+  std::filesystem::create_directories(GEOSPH_TEST_OUTPUT);  // a clean build has no output folder yet
   const std::string path = std::string(GEOSPH_TEST_OUTPUT) + "/" + name + ".toml";
   std::ofstream f(path);
   f << "dimension = 2\ndp = 0.01\ngravity = [0.0, 0.0]\n"
