@@ -211,6 +211,11 @@ void read_probes(Section& root, Case& c) {
       if (k == "soil" && c.soils.empty()) p.fail("kind", "the case has no soil material");
       return k == "soil";
     };
+    auto read_min_fill = [&]() {  // soil fronts and energies: only the bulk of the soil
+      if (!s.soil) return;
+      s.min_fill = p.number("min_fill", 0.0);
+      if (!(s.min_fill >= 0 && s.min_fill < 1)) p.fail("min_fill", "must lie in [0, 1) (0 = every particle)");
+    };
     if (type == "pressure") {
       s.type = ProbeType::Pressure;
       s.point = p.numbers("point", c.dimension);
@@ -232,17 +237,11 @@ void read_probes(Section& root, Case& c) {
       s.soil = of_kind();
       s.axis = p.integer("axis", 0);
       if (s.axis < 0 || s.axis >= c.dimension) p.fail("axis", "must be 0 .. dimension - 1");
-      if (s.soil) {
-        s.min_fill = p.number("min_fill", 0.0);
-        if (!(s.min_fill >= 0 && s.min_fill < 1)) p.fail("min_fill", "must lie in [0, 1) (0 = every particle)");
-      }
+      read_min_fill();
     } else if (type == "kinetic_energy") {
       s.type = ProbeType::KineticEnergy;
       s.soil = of_kind();
-      if (s.soil) {
-        s.min_fill = p.number("min_fill", 0.0);
-        if (!(s.min_fill >= 0 && s.min_fill < 1)) p.fail("min_fill", "must lie in [0, 1) (0 = every particle)");
-      }
+      read_min_fill();
     } else if (type == "volume") {
       s.type = ProbeType::Volume;
       s.soil = of_kind();

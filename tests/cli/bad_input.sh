@@ -31,6 +31,14 @@ expect_failure unknown_key "tests/cli/bad/unknown_key.toml:14: key 'sph.alfa' is
 expect_failure unknown_override "--set sph.alfa: key 'sph.alfa' is unknown" run $still --set sph.alfa=0.2 --out "$work/a"
 expect_failure negative_dp "key 'dp' the particle spacing must be > 0" run $still --set dp=-0.01 --out "$work/a"
 expect_failure zero_dp "key 'dp' the particle spacing must be > 0" check $still --set dp=0
+soil=cases/column_collapse_2d.toml
+expect_failure soil_unknown_key "key 'materials.soil.phii' is unknown; valid keys in \\[materials.soil\\]: .*phi" \
+  check $soil --set materials.soil.phii=30
+expect_failure soil_psi_above_phi "key 'materials.soil.psi' .*dilatancy angle in degrees, in \\[0, phi\\]" \
+  check $soil --set materials.soil.psi=25
+expect_failure soil_bad_nu "key 'materials.soil.nu' .*Poisson's ratio must lie in \\[0, 0.5\\)" \
+  check $soil --set materials.soil.nu=0.5
+expect_failure soil_bad_cone "key 'materials.soil.cone' .*must be \"plane_strain\"" check $soil --set materials.soil.cone=outer
 expect_failure missing_file "does/not/exist.toml: cannot open case file" run does/not/exist.toml
 expect_failure empty_fluid "region \[geometry.water\] holds no particles" \
   run $still --set 'geometry.water.max=[0.005, 0.005]' --out "$work/a"
