@@ -321,8 +321,11 @@ void Simulation<D>::check_state() {
 
 template <int D>
 std::vector<double> Simulation<D>::probe_values() {
+  bool needs_grid = probe_points_.extent(0) > 0 || stress_points_.extent(0) > 0;
+  for (const auto& pr : case_.probes) needs_grid = needs_grid || pr.min_fill > 0;
+  // once for every probe: the last list was built at the predicted positions
+  if (needs_grid) build_cell_list(grid_, P_.x, P_.n);
   if (probe_points_.extent(0) > 0 || stress_points_.extent(0) > 0) {
-    build_cell_list(grid_, P_.x, P_.n);  // the last list was built at the predicted positions
     probe_pressure(P_, grid_, prm_.kernel, probe_points_, probe_out_);
     if (P_.soil_fields) probe_stress(P_, grid_, prm_.kernel, stress_points_, stress_components_, stress_out_);
   }
@@ -337,7 +340,6 @@ std::vector<double> Simulation<D>::probe_values() {
       case ProbeType::Stress: out.push_back(sh(ks++)); break;
       case ProbeType::Front:
         if (pr.min_fill > 0) {
-          build_cell_list(grid_, P_.x, P_.n);
           out.push_back(max_coordinate_bulk(P_, grid_, prm_.kernel, pr.axis, Real(pr.min_fill)));
         } else {
           out.push_back(max_coordinate(P_, b, e, pr.axis));
@@ -345,7 +347,6 @@ std::vector<double> Simulation<D>::probe_values() {
         break;
       case ProbeType::KineticEnergy:
         if (pr.min_fill > 0) {
-          build_cell_list(grid_, P_.x, P_.n);
           out.push_back(kinetic_energy_bulk(P_, grid_, prm_.kernel, Real(pr.min_fill)));
         } else {
           out.push_back(kinetic_energy(P_, b, e));
