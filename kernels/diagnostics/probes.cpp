@@ -135,6 +135,54 @@ Real max_coordinate_bulk(const Particles<D>& P, const CellGrid<D>& grid, const S
 }
 
 template <int D>
+Real deposit_front(const Particles<D>& P, const CellGrid<D>& grid, int axis, Real min_thickness, Real window,
+                   Real across) {
+  Real best = -std::numeric_limits<Real>::infinity();
+  if (P.soil_end() <= P.soil_begin()) return best;
+  const Particles<D> Pc = P;
+  const CellGrid<D> g = grid;
+  const Real half = Real(0.5) * window, need = min_thickness * window * across;
+  int rows = 1;  // cell rows along axis 0: every combination of the cells of axes 1 .. D-1
+  for (int a = 1; a < D; ++a) rows *= g.nc[a];
+  Kokkos::parallel_reduce(
+      "geosph::diagnostics::deposit_front", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
+      KOKKOS_LAMBDA(int i, Real& m) {
+        const Real xa = Pc.x(i, axis);
+        if (!(xa > m)) return;
+        auto cell = [&](Real c) {  // clamped, not wrapped: the window ends at the domain
+          int k = int(math::floor((c - g.lo[axis]) * g.inv_cell[axis]));
+          return k < 0 ? 0 : (k >= g.nc[axis] ? g.nc[axis] - 1 : k);
+        };
+        const int c_lo = cell(xa - half), c_hi = cell(xa + half);
+        // soil volume in the window, summed in the grid's order until it is enough
+        Real volume = 0;
+        for (int r = 0; r < rows && volume < need; ++r) {
+          int code = r, base = 0, stride = g.nc[0];
+          bool in_window = true;
+          for (int a = 1; a < D; ++a) {
+            const int c = code % g.nc[a];
+            code /= g.nc[a];
+            in_window = in_window && (a != axis || (c >= c_lo && c <= c_hi));
+            base += c * stride;
+            stride *= g.nc[a];
+          }
+          if (!in_window) continue;
+          const int lo = axis == 0 ? c_lo : 0, hi = axis == 0 ? c_hi : g.nc[0] - 1;
+          const int end = g.cell_start(base + hi + 1);
+          for (int s = g.cell_start(base + lo); s < end; ++s) {
+            const int j = g.sorted(s);
+            const Real d = g.xs(s, axis) - xa;
+            if (Pc.kind(j) == int(Kind::Soil) && d <= half && -d <= half) volume += Pc.m(j) / Pc.rho(j);
+          }
+        }
+        if (volume >= need) m = xa;
+      },
+      Kokkos::Max<Real>(best));
+  // (the reducer starts from the lowest finite value, not -inf)
+  return best > -std::numeric_limits<Real>::max() ? best : -std::numeric_limits<Real>::infinity();
+}
+
+template <int D>
 Real kinetic_energy(const Particles<D>& P, int begin, int end) {
   auto v = P.v;
   auto m = P.m;
@@ -182,6 +230,8 @@ template Real max_coordinate_bulk<2>(const Particles<2>&, const CellGrid<2>&, co
                                      int, Real);
 template Real max_coordinate_bulk<3>(const Particles<3>&, const CellGrid<3>&, const SmoothingKernel<3>&,
                                      int, Real);
+template Real deposit_front<2>(const Particles<2>&, const CellGrid<2>&, int, Real, Real, Real);
+template Real deposit_front<3>(const Particles<3>&, const CellGrid<3>&, int, Real, Real, Real);
 template Real kinetic_energy_bulk<2>(const Particles<2>&, const CellGrid<2>&, const SmoothingKernel<2>&, Real);
 template Real kinetic_energy_bulk<3>(const Particles<3>&, const CellGrid<3>&, const SmoothingKernel<3>&, Real);
 template Real kinetic_energy<2>(const Particles<2>&, int, int);

@@ -30,6 +30,17 @@ template <int D>
 Real max_coordinate_bulk(const Particles<D>& P, const CellGrid<D>& grid, const SmoothingKernel<D>& W,
                          int axis, Real min_fill);
 
+// Front of the soil deposit along `axis` (a horizontal axis) at a thickness measured in metres:
+// the largest coordinate of a soil particle around which the deposit is at least `min_thickness`
+// thick, the thickness being the soil volume sum m / rho of the particles within +-window / 2
+// along the axis, divided by the window and by `across` (1 in 2D: per unit depth; in 3D the
+// soil's width across the flow). A length, not a count of particles, so the front converges with
+// dp where the `min_fill` front (about two particle rows thick) walks out along a thin tail.
+// -inf where the deposit is nowhere that thick. The window is not wrapped on a periodic axis.
+template <int D>
+Real deposit_front(const Particles<D>& P, const CellGrid<D>& grid, int axis, Real min_thickness, Real window,
+                   Real across);
+
 // Kinetic energy of the soil particles in the bulk (as above).
 template <int D>
 Real kinetic_energy_bulk(const Particles<D>& P, const CellGrid<D>& grid, const SmoothingKernel<D>& W,

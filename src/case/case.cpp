@@ -243,6 +243,20 @@ void read_probes(Section& root, Case& c) {
       s.axis = p.integer("axis", 0);
       if (s.axis < 0 || s.axis >= c.dimension) p.fail("axis", "must be 0 .. dimension - 1");
       read_min_fill();
+      // a front at a thickness in metres (soil deposits); both keys read so both are listed
+      const bool thick = p.has("min_thickness"), has_window = p.has("window");
+      s.min_thickness = p.number("min_thickness", 0.0);
+      s.window = p.number("window", 0.0);
+      if (thick) {
+        if (!s.soil) p.fail("min_thickness", "needs kind = \"soil\"");
+        if (s.min_fill > 0) p.fail("min_thickness", "give either min_fill or min_thickness, not both");
+        if (s.axis == c.dimension - 1) p.fail("axis", "a front at a thickness runs along a horizontal axis");
+        if (!(s.min_thickness > 0)) p.fail("min_thickness", "must be > 0 (m)");
+        if (!has_window) p.fail("window", "missing: the length (m) along the axis the thickness is averaged over");
+        if (!(s.window > 0)) p.fail("window", "must be > 0 (m)");
+      } else if (has_window) {
+        p.fail("window", "only used with min_thickness");
+      }
     } else if (type == "kinetic_energy") {
       s.type = ProbeType::KineticEnergy;
       s.soil = of_kind();

@@ -63,6 +63,8 @@ struct ProbeSpec {
   bool soil = false;          // front, kinetic_energy, volume: of the soil (else the fluid)
   int axis = 0;               // front: which coordinate
   double min_fill = 0;        // front of soil: only particles whose kernel is this full (0 = all)
+  double min_thickness = 0;   // front of soil: where the deposit is this thick (m; 0 = not used),
+  double window = 0;          //   averaged over this length along the axis (m)
 };
 
 enum class InitialStress { None, Geostatic, GravityRamp };

@@ -188,6 +188,24 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
   prm_.W_dp = prm_.kernel.W(Real(dp));
   prm_.gradient_correction = c.gradient_correction;
 
+  // Thickness fronts measure per unit width across the flow: 1 in 2D (plane strain, per unit
+  // depth), in 3D the soil's initial extent along the other horizontal axis (one dp added for
+  // the half spacing each particle stands for on either side).
+  for (const auto& pr : c.probes) {
+    double across = 1;
+    if (D == 3 && pr.min_thickness > 0) {
+      const int b = 1 - pr.axis;  // the other horizontal axis (up is D - 1)
+      double lo = std::numeric_limits<double>::max(), hi = -lo;
+      for (std::size_t i = 0; i < hp.kind.size(); ++i)
+        if (hp.kind[i] == int(Kind::Soil)) {
+          lo = std::min(lo, double(hp.x[i][b]));
+          hi = std::max(hi, double(hp.x[i][b]));
+        }
+      across = hi >= lo ? hi - lo + dp : 1;
+    }
+    probe_across_.push_back(across);
+  }
+
   int npressure = 0, nstress = 0;
   for (const auto& pr : c.probes) {
     npressure += pr.type == ProbeType::Pressure;
@@ -333,7 +351,7 @@ void Simulation<D>::check_state() {
 template <int D>
 std::vector<double> Simulation<D>::probe_values() {
   bool needs_grid = probe_points_.extent(0) > 0 || stress_points_.extent(0) > 0;
-  for (const auto& pr : case_.probes) needs_grid = needs_grid || pr.min_fill > 0;
+  for (const auto& pr : case_.probes) needs_grid = needs_grid || pr.min_fill > 0 || pr.min_thickness > 0;
   // once for every probe: the last list was built at the predicted positions
   if (needs_grid) build_cell_list(grid_, P_.x, P_.n);
   if (probe_points_.extent(0) > 0 || stress_points_.extent(0) > 0) {
@@ -343,14 +361,17 @@ std::vector<double> Simulation<D>::probe_values() {
   auto ph = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), probe_out_);
   auto sh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stress_out_);
   std::vector<double> out;
-  int kp = 0, ks = 0;
+  int kp = 0, ks = 0, k = 0;
   for (const auto& pr : case_.probes) {
+    const double across = probe_across_[k++];
     const int b = pr.soil ? P_.soil_begin() : P_.fluid_begin(), e = pr.soil ? P_.soil_end() : P_.fluid_end();
     switch (pr.type) {
       case ProbeType::Pressure: out.push_back(ph(kp++)); break;
       case ProbeType::Stress: out.push_back(sh(ks++)); break;
       case ProbeType::Front:
-        if (pr.min_fill > 0) {
+        if (pr.min_thickness > 0) {
+          out.push_back(deposit_front(P_, grid_, pr.axis, Real(pr.min_thickness), Real(pr.window), Real(across)));
+        } else if (pr.min_fill > 0) {
           out.push_back(max_coordinate_bulk(P_, grid_, prm_.kernel, pr.axis, Real(pr.min_fill)));
         } else {
           out.push_back(max_coordinate(P_, b, e, pr.axis));

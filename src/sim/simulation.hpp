@@ -75,6 +75,7 @@ class Simulation {
   VectorView<D> probe_points_, stress_points_;
   IntView stress_components_;
   ScalarView probe_out_, stress_out_;
+  std::vector<double> probe_across_;  // per probe: the soil's width across a thickness front (1 in 2D)
   std::vector<double> c0_, c_soil_;
   double visc_max_ = 0;  // largest alpha c over the materials (viscous time step)
   double c_max_ = 0;

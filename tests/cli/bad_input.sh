@@ -39,6 +39,10 @@ expect_failure soil_psi_above_phi "key 'materials.soil.psi' .*dilatancy angle in
 expect_failure soil_bad_nu "key 'materials.soil.nu' .*Poisson's ratio must lie in \\[0, 0.5\\)" \
   check $soil --set materials.soil.nu=0.5
 expect_failure soil_bad_cone "key 'materials.soil.cone' .*must be \"plane_strain\"" check $soil --set materials.soil.cone=outer
+expect_failure front_negative_thickness "key 'probes.runout.min_thickness' .*must be > 0 \(m\)" \
+  check $soil --set probes.runout.min_thickness=-0.005
+expect_failure front_thickness_vertical "key 'probes.runout.axis' .*runs along a horizontal axis" \
+  check $soil --set probes.runout.axis=1
 expect_failure missing_file "does/not/exist.toml: cannot open case file" run does/not/exist.toml
 expect_failure empty_fluid "region \[geometry.water\] holds no particles" \
   run $still --set 'geometry.water.max=[0.005, 0.005]' --out "$work/a"

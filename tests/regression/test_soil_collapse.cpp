@@ -1,12 +1,15 @@
 // Column collapse (cases/column_collapse_2d.toml, Bui et al. 2008's block, a = H/L = 0.5) at
 // L/dp = 40, and the dilatancy study (cases/dilatancy_2d.toml).
 //  - The deposit comes to rest: its kinetic energy ends below 1e-6 of its peak (the issue's).
-//  - Runout against Lube et al. (2005)'s planar law L_inf = L (1 + 1.2 a) = 0.32 m. The issue asks
-//    for 25 %; at this spacing the `runout` probe lands ~27 % long, at L/dp = 80 +39 % (the probe
-//    walks out along the deposit's thin tail as dp shrinks). The deposit converges with dp
-//    (test below) but ends +21-22 % long where it is 10 % of H thick (from L/dp = 80 on) and
-//    further along its thin tail (README "Soil: status"), so the gate here is 40 %: a regression
-//    gate, not the target met.
+//  - Runout: the `runout` probe is the deposit's front where it is at least 5 % of H thick (soil
+//    volume over a window of H / 10): a length, so it converges with dp (0.430 / 0.429 / 0.437 m
+//    at L/dp = 40 / 80 / 120). 5 % of H is the thinnest thickness whose front converges over those
+//    spacings (the 1 % front walks out, 0.452 / 0.498 / 0.529 m) and is 3-5 bar diameters of Bui's
+//    experiment. Against Lube et al. (2005)'s planar law L_inf = L (1 + 1.2 a) = 0.32 m, Bui's
+//    aluminium-bar set (phi = 19.8 deg) lands +34 %: Lube's law was fitted to grains of phi about
+//    30-35 deg, and a Coulomb material's spreading scales about as 1 / tan(phi) (the phi = 30 block
+//    below spreads 1.5-1.8x less over L/dp = 40-120, tan ratio 1.6). The issue's 25 % is asserted
+//    on that Lube-range block; here 40 % is a regression gate on the Bui set, not the comparison.
 //  - A failure surface is found and printed; profile.csv is written.
 //  - No soil particle ends inside the floor (the floor's surface is y = 0; a particle resting on it
 //    sits dp / 2 above). Without the soil walls' normal contact (soil/wall_contact.hpp) two
@@ -14,7 +17,8 @@
 //  - The deposit converges with spacing: its thickness profile at L/dp = 40 differs from the one at
 //    L/dp = 80 by less than from the one at 20, and by less than 10 % of the soil's area; the
 //    deposit front 10 % of H thick moves by less than 8 % from L/dp = 40 to 80 (2.9 % measured
-//    with the walls and geostatic state of 2026-12-13, 0.379 -> 0.390 m; 0.388 m at L/dp = 120).
+//    with the walls and geostatic state of 2026-12-13, 0.379 -> 0.390 m; 0.388 m at L/dp = 120),
+//    the `runout` probe by less than 5 % (0.430 -> 0.429 m).
 //  - Dilatancy: psi = 0 keeps the soil area within 3 %; psi = phi makes it grow by more than 5 %.
 #include <gtest/gtest.h>
 
@@ -69,7 +73,7 @@ TEST(SoilCollapse, RunoutRestFailureSurfaceAndConstantVolume) {
               last[ke] / peak, 100 * (last[area] / r.probes.front()[area] - 1), r.failure_angle_deg);
   EXPECT_GT(peak, 0.1);
   EXPECT_LT(last[ke], 1e-6 * peak) << "the deposit did not come to rest";
-  EXPECT_NEAR(last[run] / lube, 1.0, 0.40);
+  EXPECT_NEAR(last[run] / lube, 1.0, 0.40) << "regression gate (measured +34 %), see the header";
   EXPECT_LT(std::fabs(last[area] / r.probes.front()[area] - 1), 0.03) << "psi = 0: volume conserved";
   EXPECT_GT(r.failure_angle_deg, 0) << "no failure surface found";
   const SnapshotData snap = read_snapshot(r.last_snapshot);  // t = 1.5 s
@@ -116,16 +120,17 @@ double profile_difference(const std::vector<double>& a, const std::vector<double
 TEST(SoilCollapse, DepositConvergesWithSpacing) {
   const int spacings[3] = {20, 40, 80};
   std::vector<double> area[3];
-  double front10[3] = {0, 0, 0};
+  double front10[3] = {0, 0, 0}, runout[3] = {0, 0, 0};
   for (int k = 0; k < 3; ++k) {
     std::string out;
     const std::string n = std::to_string(spacings[k]);
     const RunResult r = run_soil_case("column_collapse_2d.toml", {"dp=width/" + n}, "soil_collapse_" + n, &out);
     area[k] = deposit_area(out, 0.2 / spacings[k]);
     front10[k] = r.deposit_front[2];
+    runout[k] = r.probes.back()[column(r, "runout")];
     std::printf("collapse, L/dp = %d: deposit front at 1 / 5 / 10 %% of H thick %.3f / %.3f / %.3f m "
                 "(Lube %.3f m), probe runout %.3f m\n", spacings[k], r.deposit_front[0], r.deposit_front[1],
-                r.deposit_front[2], lube, r.probes.back()[column(r, "runout")]);
+                r.deposit_front[2], lube, runout[k]);
   }
   const double d_coarse = profile_difference(area[0], area[1]), d_fine = profile_difference(area[1], area[2]);
   std::printf("deposit profile differences: L/dp 20 vs 40 %.1f %%, 40 vs 80 %.1f %% of the area\n",
@@ -133,28 +138,36 @@ TEST(SoilCollapse, DepositConvergesWithSpacing) {
   EXPECT_LT(d_fine, d_coarse) << "the deposit does not converge with spacing";
   EXPECT_LT(d_fine, 0.10);
   EXPECT_NEAR(front10[2] / front10[1], 1.0, 0.08);
+  EXPECT_NEAR(runout[2] / runout[1], 1.0, 0.05) << "the runout probe does not converge with dp";
 }
 
-// Lube's law was fitted to grains with friction angles around 30 deg; Bui's aluminium bars
-// (19.8 deg) lie outside that range and run further (above). The same block with phi = 30 deg (and
-// a floor as rough, mu = tan 30) is the like-for-like comparison: within the issue's 25 % here
-// (+3 %), by the probe and by the deposit front 5 % of H thick, which converges (README: +3 / +9 /
-// +11 % at L/dp = 40 / 80 / 120; the probe, which walks out along the thin tail, +3 / +10 / +18 %).
+// The issue's criterion 5 (runout within 25 % of Lube's law at the case's aspect ratio; at rest;
+// failure surface printed; profile.csv written) on Bui's block with a friction angle in the range of
+// Lube's grains: phi = 30 deg, the floor as rough (mu = tan 30). Measured at this spacing: runout
+// +2.6 %, every soil particle (runout_any) within +3.2 %, KE 3.5e-8 of its peak; README has
+// L/dp = 80 and 120.
 TEST(SoilCollapse, LubeRangeFrictionAngleFollowsLubesLaw) {
+  std::string out;
   const RunResult r = run_soil_case(
       "column_collapse_2d.toml",
-      {"dp=width/40", "materials.soil.phi=30", "materials.rough.friction=tan(30*pi/180)"}, "soil_collapse_phi30");
-  const int ke = column(r, "kinetic_energy"), run = column(r, "runout");
+      {"dp=width/40", "materials.soil.phi=30", "materials.rough.friction=tan(30*pi/180)"}, "soil_collapse_phi30",
+      &out);
+  const int ke = column(r, "kinetic_energy_all"), run = column(r, "runout"), any = column(r, "runout_any");
   const double peak = peak_of(r, ke);
   const auto& last = r.probes.back();
-  std::printf("collapse, phi = 30: runout %.4f m vs Lube %.4f m (%+.1f %%), deposit front 5 %% of H thick "
-              "%.4f m (%+.1f %%), KE %.2e of its peak\n", last[run], lube, 100 * (last[run] / lube - 1),
-              r.deposit_front[1], 100 * (r.deposit_front[1] / lube - 1), last[ke] / peak);
-  // (rest is asserted on the Bui set above; here the deposit's last elastic ringing, 1e-8 to
-  // 2e-6 of the peak, is only printed)
+  std::printf("collapse, phi = 30: runout %.4f m vs Lube %.4f m (%+.1f %%), furthest particle %.4f m (%+.1f %%), "
+              "KE %.2e of its peak, failure surface %.1f deg (Rankine 60.0)\n", last[run], lube,
+              100 * (last[run] / lube - 1), last[any], 100 * (last[any] / lube - 1), last[ke] / peak,
+              r.failure_angle_deg);
   EXPECT_NEAR(last[run] / lube, 1.0, 0.25);
-  // the converged measure too (README: 0.330 / 0.348 / 0.354 m at L/dp = 40 / 80 / 120)
-  EXPECT_NEAR(r.deposit_front[1] / lube, 1.0, 0.25);
+  EXPECT_NEAR(last[any] / lube, 1.0, 0.25) << "soil ran out beyond the deposit";
+  EXPECT_GT(peak, 0.1);
+  EXPECT_LT(last[ke], 1e-6 * peak) << "the deposit did not come to rest";
+  EXPECT_GT(r.failure_angle_deg, 0) << "no failure surface found";
+  std::ifstream prof(out + "/profile.csv");
+  std::string header;
+  std::getline(prof, header);
+  EXPECT_EQ(header, "x,surface,particles,thickness");
 }
 
 TEST(SoilCollapse, AssociatedFlowDilates) {

@@ -1,0 +1,69 @@
+// The `front` probe at a thickness in metres (diagnostics/probes.hpp, deposit_front) on a soil
+// step whose window-averaged thickness is known in closed form: a slab T1 = 20 mm thick on
+// x in [0, 0.2] m, then T2 = 5 mm on [0.2, 0.3] m, dp = 2.5 mm, window w = 11 mm. The average over
+// [x - w/2, x + w/2] falls linearly across the step and across the slab's end; the probe counts
+// whole particles in the window, so its front at thickness t lies within one dp of the crossing:
+//   step (T2 < t < T1):  x_t = 0.2 + (w/2) (T1 + T2 - 2 t) / (T1 - T2)
+//   end  (t < T2):       x_t = 0.3 + w/2 - w t / T2
+// and -inf where the soil is nowhere that thick. 2D per unit depth; in 3D the same step extruded
+// over 10 mm across the flow (the probe divides by the soil's width across it).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "case/case.hpp"
+#include "sim/simulation.hpp"
+
+namespace geosph {
+namespace {
+
+const double T1 = 0.02, T2 = 0.005, w = 0.011, dp = 0.0025;
+const double thicknesses[3] = {0.012, 0.004, 0.03};
+
+Case step_case(int D) {
+  std::filesystem::create_directories(GEOSPH_TEST_OUTPUT);
+  const std::string path = std::string(GEOSPH_TEST_OUTPUT) + "/deposit_front_" + std::to_string(D) + "d.toml";
+  std::ofstream f(path);
+  auto box = [&](const char* name, double x0, double x1, double top) {
+    f << "[geometry." << name << "]\ntype = \"box\"\nkind = \"soil\"\nmaterial = \"soil\"\n";
+    if (D == 2) f << "min = [" << x0 << ", 0.0]\nmax = [" << x1 << ", " << top << "]\n";
+    else f << "min = [" << x0 << ", 0.0, 0.0]\nmax = [" << x1 << ", 0.01, " << top << "]\n";
+  };
+  f << "dimension = " << D << "\ndp = " << dp << "\ngravity = " << (D == 2 ? "[0.0, 0.0]" : "[0.0, 0.0, 0.0]")
+    << "\n";
+  box("thick", 0.0, 0.2, T1);
+  box("thin", 0.2, 0.3, T2);
+  f << "[materials.soil]\nmodel = \"drucker_prager\"\ndensity = 2000.0\nE = 1.0e6\nnu = 0.3\nphi = 30.0\n"
+    << "[initial_stress]\nmethod = \"none\"\n[time]\nend = 1.0\n[domain]\n"
+    << (D == 2 ? "min = [-0.05, -0.05]\nmax = [0.4, 0.1]\n" : "min = [-0.05, -0.05, -0.05]\nmax = [0.4, 0.06, 0.1]\n");
+  for (int k = 0; k < 3; ++k)
+    f << "[probes.front" << k << "]\ntype = \"front\"\nkind = \"soil\"\naxis = 0\nmin_thickness = " << thicknesses[k]
+      << "\nwindow = " << w << "\n";
+  f.close();
+  return load_case(path, {});
+}
+
+template <int D>
+void check_step() {
+  const Case c = step_case(D);
+  Simulation<D> sim(c);
+  sim.initialise();
+  const std::vector<double> v = sim.probe_values();
+  ASSERT_EQ(v.size(), 3u);
+  const double step = 0.2 + 0.5 * w * (T1 + T2 - 2 * thicknesses[0]) / (T1 - T2);
+  const double end = 0.3 + 0.5 * w - w * thicknesses[1] / T2;
+  std::printf("%dD deposit front: t = 12 mm at %.5f m (crossing %.5f), t = 4 mm at %.5f m (crossing %.5f)\n", D,
+              v[0], step, v[1], end);
+  EXPECT_LT(std::fabs(v[0] - step), dp);
+  EXPECT_LT(std::fabs(v[1] - end), dp);
+  EXPECT_TRUE(std::isinf(v[2]) && v[2] < 0) << "no soil is 30 mm thick";
+}
+
+TEST(DepositFront, StepIn2D) { check_step<2>(); }
+TEST(DepositFront, StepIn3D) { check_step<3>(); }
+
+}  // namespace
+}  // namespace geosph
