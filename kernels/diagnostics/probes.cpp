@@ -1,6 +1,8 @@
 #include "diagnostics/probes.hpp"
 
+#include <cmath>
 #include <limits>
+#include <vector>
 
 namespace geosph {
 // (a named namespace: CUDA does not allow extended lambdas in functions of an unnamed one)
@@ -134,52 +136,113 @@ Real max_coordinate_bulk(const Particles<D>& P, const CellGrid<D>& grid, const S
   return best;
 }
 
+namespace probe_detail {
+
+// Calls f(s) for every slot s of `sorted` in the cells whose index along `axis` lies in [c_lo, c_hi]
+// (all cells of the other axes): one contiguous range per row along axis 0.
+template <int D, class F>
+KOKKOS_INLINE_FUNCTION void for_each_in_columns(const CellGrid<D>& g, int axis, int c_lo, int c_hi, F&& f) {
+  int rows = 1;
+  for (int a = 1; a < D; ++a) rows *= g.nc[a];
+  for (int r = 0; r < rows; ++r) {
+    int code = r, base = 0, stride = g.nc[0];
+    bool in = true;
+    for (int a = 1; a < D; ++a) {
+      const int c = code % g.nc[a];
+      code /= g.nc[a];
+      in = in && (a != axis || (c >= c_lo && c <= c_hi));
+      base += c * stride;
+      stride *= g.nc[a];
+    }
+    if (!in) continue;
+    const int lo = axis == 0 ? c_lo : 0, hi = axis == 0 ? c_hi : g.nc[0] - 1;
+    const int end = g.cell_start(base + hi + 1);
+    for (int s = g.cell_start(base + lo); s < end; ++s) f(s);
+  }
+}
+
+}  // namespace probe_detail
+
+// Exact per particle (the soil volume within +-window/2 of it), evaluated only where it can
+// decide the answer: the soil volume of every cell column along the axis gives, for a particle in
+// column c, a lower bound (the columns inside every window of c's particles) and an upper bound
+// (the columns any of their windows touches). The last column whose lower bound suffices holds
+// particles that all pass; only columns beyond it with a sufficient upper bound (the few around
+// the front) are evaluated particle by particle. Work: O(particles + cells) plus the front's
+// columns, where evaluating every particle would be O(particles x rows).
 template <int D>
 Real deposit_front(const Particles<D>& P, const CellGrid<D>& grid, int axis, Real min_thickness, Real window,
                    Real across) {
-  Real best = -std::numeric_limits<Real>::infinity();
-  if (P.soil_end() <= P.soil_begin()) return best;
+  const Real none = -std::numeric_limits<Real>::infinity();
+  if (P.soil_end() <= P.soil_begin()) return none;
   const Particles<D> Pc = P;
   const CellGrid<D> g = grid;
+  const int ncol = g.nc[axis];
   const Real half = Real(0.5) * window, need = min_thickness * window * across;
-  int rows = 1;  // cell rows along axis 0: every combination of the cells of axes 1 .. D-1
-  for (int a = 1; a < D; ++a) rows *= g.nc[a];
+
+  Kokkos::View<double*> column_volume("geosph::diagnostics::column_volume", ncol);
+  Kokkos::parallel_for(
+      "geosph::diagnostics::column_volume", Kokkos::RangePolicy<>(0, ncol), KOKKOS_LAMBDA(int c) {
+        double v = 0;
+        probe_detail::for_each_in_columns(g, axis, c, c, [&](int s) {
+          const int j = g.sorted(s);
+          if (Pc.kind(j) == int(Kind::Soil)) v += double(Pc.m(j) / Pc.rho(j));
+        });
+        column_volume(c) = v;
+      });
+  const auto vol = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), column_volume);
+
+  // Host: bounds per column (cell edges with a margin of 1e-6 cell against rounding).
+  const double cell = 1.0 / double(g.inv_cell[axis]), lo0 = double(g.lo[axis]), eps = 1e-6 * cell;
+  std::vector<double> prefix(ncol + 1, 0.0);
+  for (int c = 0; c < ncol; ++c) prefix[c + 1] = prefix[c] + vol(c);
+  auto sum = [&](int a, int b) { return b < a ? 0.0 : prefix[b + 1] - prefix[a]; };  // columns a..b
+  auto clamp = [&](long k) { return int(k < 0 ? 0 : (k >= ncol ? ncol - 1 : k)); };
+  int sure = -1;
+  const IntView flag("geosph::diagnostics::front_candidate", ncol);
+  auto candidate = Kokkos::create_mirror_view(flag);
+  for (int c = 0; c < ncol; ++c) {
+    const double lo = lo0 + c * cell, hi = lo + cell;
+    // inside every window [x - half, x + half], x in [lo, hi): columns within [hi - half, lo + half]
+    const int in_lo = int(std::ceil((hi - half + eps - lo0) / cell));
+    const int in_hi = int(std::floor((lo + half - eps - lo0) / cell)) - 1;
+    // (the end columns hold whatever lies beyond the grid: never counted as inside a window)
+    const double lower = (c == 0 || c == ncol - 1) ? 0.0 : sum(std::max(in_lo, 1), std::min(in_hi, ncol - 2));
+    // touched by some window: columns meeting [lo - half, hi + half]
+    const int out_lo = clamp(long(std::floor((lo - half - eps - lo0) / cell)));
+    const int out_hi = clamp(long(std::floor((hi + half + eps - lo0) / cell)));
+    const double upper = sum(out_lo, out_hi);
+    if (vol(c) > 0 && lower >= double(need) * (1 + 1e-12)) sure = c;
+    candidate(c) = (vol(c) > 0 && upper >= double(need) * (1 - 1e-12)) ? 1 : 0;
+  }
+  for (int c = 0; c <= sure; ++c) candidate(c) = 0;
+  if (sure >= 0) candidate(sure) = 2;  // every particle of it passes
+  Kokkos::deep_copy(flag, candidate);
+
+  Real best = none;
   Kokkos::parallel_reduce(
       "geosph::diagnostics::deposit_front", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
       KOKKOS_LAMBDA(int i, Real& m) {
         const Real xa = Pc.x(i, axis);
         if (!(xa > m)) return;
-        auto cell = [&](Real c) {  // clamped, not wrapped: the window ends at the domain
-          int k = int(math::floor((c - g.lo[axis]) * g.inv_cell[axis]));
+        auto col = [&](Real x) {  // clamped, not wrapped: the window ends at the domain
+          int k = int(math::floor((x - g.lo[axis]) * g.inv_cell[axis]));
           return k < 0 ? 0 : (k >= g.nc[axis] ? g.nc[axis] - 1 : k);
         };
-        const int c_lo = cell(xa - half), c_hi = cell(xa + half);
-        // soil volume in the window, summed in the grid's order until it is enough
+        const int f = flag(col(xa));
+        if (f == 0) return;
+        if (f == 2) { m = xa; return; }
         Real volume = 0;
-        for (int r = 0; r < rows && volume < need; ++r) {
-          int code = r, base = 0, stride = g.nc[0];
-          bool in_window = true;
-          for (int a = 1; a < D; ++a) {
-            const int c = code % g.nc[a];
-            code /= g.nc[a];
-            in_window = in_window && (a != axis || (c >= c_lo && c <= c_hi));
-            base += c * stride;
-            stride *= g.nc[a];
-          }
-          if (!in_window) continue;
-          const int lo = axis == 0 ? c_lo : 0, hi = axis == 0 ? c_hi : g.nc[0] - 1;
-          const int end = g.cell_start(base + hi + 1);
-          for (int s = g.cell_start(base + lo); s < end; ++s) {
-            const int j = g.sorted(s);
-            const Real d = g.xs(s, axis) - xa;
-            if (Pc.kind(j) == int(Kind::Soil) && d <= half && -d <= half) volume += Pc.m(j) / Pc.rho(j);
-          }
-        }
+        probe_detail::for_each_in_columns(g, axis, col(xa - half), col(xa + half), [&](int s) {
+          const int j = g.sorted(s);
+          const Real d = g.xs(s, axis) - xa;
+          if (Pc.kind(j) == int(Kind::Soil) && d <= half && -d <= half) volume += Pc.m(j) / Pc.rho(j);
+        });
         if (volume >= need) m = xa;
       },
       Kokkos::Max<Real>(best));
   // (the reducer starts from the lowest finite value, not -inf)
-  return best > -std::numeric_limits<Real>::max() ? best : -std::numeric_limits<Real>::infinity();
+  return best > -std::numeric_limits<Real>::max() ? best : none;
 }
 
 template <int D>
