@@ -64,6 +64,45 @@ TEST(SoilRates, RigidRotationIsObjective) {
   EXPECT_GT(std::fabs(xy - s0.xy), 100 * tol);
 }
 
+// The same in 3D: rotation about an oblique axis, every component of the stress non-zero, so the
+// xz and yz rotation terms (which the plane tests never reach) are checked against R sigma R^T
+// (Rodrigues' formula for R).
+TEST(SoilRates, RigidRotationAboutAnObliqueAxisIsObjective) {
+  const ElasticModuli el = ElasticModuli::from_young(10e6, 0.3);
+  const DruckerPrager dp = DruckerPrager::make(1e9, 30 * pi / 180, 0, DruckerPragerFit::Compression);  // elastic
+  const double len = std::sqrt(1.0 + 4.0 + 9.0), n[3] = {1 / len, 2 / len, 3 / len}, w = 2.0;
+  // v = w (n x x): L[a][b] = w eps_{a c b} n_c
+  VelocityGradient g{};
+  g.L[0][1] = Real(-w * n[2]);
+  g.L[0][2] = Real(w * n[1]);
+  g.L[1][0] = Real(w * n[2]);
+  g.L[1][2] = Real(-w * n[0]);
+  g.L[2][0] = Real(-w * n[1]);
+  g.L[2][1] = Real(w * n[0]);
+  const SymTensor s0{-3e4, -1e4, -2e4, 5e3, -4e3, 2.5e3};
+  const double T = (pi / 2) / w;
+  const SymTensor s = integrate(s0, g, el, dp, T, 4000);
+  const double th = w * T, c = std::cos(th), sn = std::sin(th);
+  double K[3][3] = {{0, -n[2], n[1]}, {n[2], 0, -n[0]}, {-n[1], n[0], 0}}, R[3][3];
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      double k2 = 0;
+      for (int m = 0; m < 3; ++m) k2 += K[a][m] * K[m][b];
+      R[a][b] = (a == b ? 1.0 : 0.0) + sn * K[a][b] + (1 - c) * k2;
+    }
+  const double scale = 3e4, tol = (dbl ? 1e-6 : 1e-3) * scale;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      double e = 0;
+      for (int p = 0; p < 3; ++p)
+        for (int q = 0; q < 3; ++q) e += R[a][p] * double(s0.component(p, q)) * R[b][q];
+      EXPECT_NEAR(s.component(a, b), e, tol) << "component " << a << b;
+    }
+  const double inv = dbl ? 1e-9 : 1e-4;
+  EXPECT_NEAR(s.trace(), s0.trace(), inv * std::fabs(s0.trace()));
+  EXPECT_NEAR(s.J2(), s0.J2(), inv * s0.J2());
+}
+
 TEST(SoilRates, ConfinedCompressionFollowsHooke) {
   const double E = 20e6, nu = 0.3;
   const ElasticModuli el = ElasticModuli::from_young(E, nu);
