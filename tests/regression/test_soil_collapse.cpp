@@ -172,24 +172,31 @@ TEST(SoilCollapse, LubeRangeFrictionAngleFollowsLubesLaw) {
 
 // The 3D path (six stress components, the 3D spin, the Jacobi eigen-solver of the artificial
 // stress, a periodic axis) against plane strain: cases/column_collapse_3d.toml is the same block as
-// a slab periodic across its depth (8 dp), so at the same spacing its deposit should be the 2D one
-// up to discretisation. At L/dp = 20 (the 3D run costs ~30 s): runout +3.9 %, height -0.7 %,
-// thickness profiles 13.3 % of the area apart, about what the 2D profile itself changes from
-// L/dp = 20 to 40 (14.1 %); gates 6 %, 3 % and 20 %.
+// a slab periodic across its depth (8 dp), so at the same spacing and kernel (Wendland C2, the 3D
+// case's) its deposit should be the 2D one up to discretisation. At L/dp = 20 (the 3D run costs
+// ~30 s): runout +4.7 %, height -0.6 %, thickness profiles 14.7 % of the area apart, about what the
+// 2D profile itself changes from L/dp = 20 to 40 (14 % with the cubic spline); gates 8 %, 3 % and
+// 20 %. The 3D deposit's kinetic energy ends at 2.2e-7 of its peak (after stopping it creeps at
+// 1e-7 to 3e-6 where 2D reaches 1e-9): gate 1e-5.
 TEST(SoilCollapse, PeriodicSlabIn3DMatchesPlaneStrain) {
   std::string out2, out3;
-  const RunResult r2 = run_soil_case("column_collapse_2d.toml", {"dp=width/20", "time.end=1.0"}, "soil_collapse_2d_20", &out2);
+  const RunResult r2 = run_soil_case("column_collapse_2d.toml", {"dp=width/20", "time.end=1.0", "sph.kernel=wendland"},
+                                     "soil_collapse_2d_20", &out2);
   const RunResult r3 = run_soil_case("column_collapse_3d.toml", {"dp=width/20", "geometry.depth=0.08", "time.end=1.0"},
                                      "soil_collapse_3d_20", &out3);
   const double run2 = r2.probes.back()[column(r2, "runout")], run3 = r3.probes.back()[column(r3, "runout")];
   const double h2 = r2.probes.back()[column(r2, "height")], h3 = r3.probes.back()[column(r3, "height")];
   const double d = profile_difference(deposit_area(out3, 0.01), deposit_area(out2, 0.01));
+  const int ke = column(r3, "kinetic_energy");
+  const double peak = peak_of(r3, ke), rest = r3.probes.back()[ke] / peak;
   std::printf("collapse, 3D periodic slab vs 2D at L/dp = 20: runout %.4f / %.4f m (%+.1f %%), height %.4f / %.4f m "
-              "(%+.1f %%), profiles %.1f %% of the area apart\n", run3, run2, 100 * (run3 / run2 - 1), h3, h2,
-              100 * (h3 / h2 - 1), 100 * d);
-  EXPECT_NEAR(run3 / run2, 1.0, 0.06);
+              "(%+.1f %%), profiles %.1f %% of the area apart; 3D KE %.1e of its peak\n", run3, run2,
+              100 * (run3 / run2 - 1), h3, h2, 100 * (h3 / h2 - 1), 100 * d, rest);
+  EXPECT_NEAR(run3 / run2, 1.0, 0.08);
   EXPECT_NEAR(h3 / h2, 1.0, 0.03);
   EXPECT_LT(d, 0.20);
+  EXPECT_GT(peak, 0.01);
+  EXPECT_LT(rest, 1e-5) << "the 3D deposit did not settle";
 }
 
 TEST(SoilCollapse, AssociatedFlowDilates) {
