@@ -62,6 +62,14 @@ double peak_of(const RunResult& r, int col) {
 
 const double lube = 0.2 * (1 + 1.2 * 0.5);  // L_i (1 + 1.2 a), a = H / L = 0.5
 
+// The run wrote the final profile (the profile.csv) with its documented columns.
+void expect_profile_written(const std::string& dir) {
+  std::ifstream prof(dir + "/profile.csv");
+  std::string header;
+  std::getline(prof, header);
+  EXPECT_EQ(header, "x,surface,particles,thickness") << dir << "/profile.csv";
+}
+
 TEST(SoilCollapse, RunoutRestFailureSurfaceAndConstantVolume) {
   std::string out;
   const RunResult r = run_soil_case("column_collapse_2d.toml", {"dp=width/40"}, "soil_collapse", &out);
@@ -83,10 +91,7 @@ TEST(SoilCollapse, RunoutRestFailureSurfaceAndConstantVolume) {
   const double dp = 0.2 / 40;
   std::printf("collapse: lowest soil particle %.2f dp above the floor\n", lowest / dp);
   EXPECT_GT(lowest, 0.0) << "a soil particle ended inside the floor";
-  std::ifstream prof(out + "/profile.csv");
-  std::string header;
-  std::getline(prof, header);
-  EXPECT_EQ(header, "x,surface,particles,thickness");
+  expect_profile_written(out);
 }
 
 // The final deposit's area per 0.01 m of floor, from profile.csv (column centre x, thickness).
@@ -164,10 +169,7 @@ TEST(SoilCollapse, LubeRangeFrictionAngleFollowsLubesLaw) {
   EXPECT_GT(peak, 0.1);
   EXPECT_LT(last[ke], 1e-6 * peak) << "the deposit did not come to rest";
   EXPECT_GT(r.failure_angle_deg, 0) << "no failure surface found";
-  std::ifstream prof(out + "/profile.csv");
-  std::string header;
-  std::getline(prof, header);
-  EXPECT_EQ(header, "x,surface,particles,thickness");
+  expect_profile_written(out);
 }
 
 // The 3D path (six stress components, the 3D spin, the Jacobi eigen-solver of the artificial
