@@ -1,8 +1,8 @@
 #include "diagnostics/probes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <vector>
 
 namespace geosph {
 // (a named namespace: CUDA does not allow extended lambdas in functions of an unnamed one)
@@ -194,9 +194,9 @@ Real deposit_front(const Particles<D>& P, const CellGrid<D>& grid, int axis, Rea
 
   // Host: bounds per column (cell edges with a margin of 1e-6 cell against rounding).
   const double cell = 1.0 / double(g.inv_cell[axis]), lo0 = double(g.lo[axis]), eps = 1e-6 * cell;
-  std::vector<double> prefix(ncol + 1, 0.0);
-  for (int c = 0; c < ncol; ++c) prefix[c + 1] = prefix[c] + vol(c);
-  auto sum = [&](int a, int b) { return b < a ? 0.0 : prefix[b + 1] - prefix[a]; };  // columns a..b
+  Kokkos::View<double*, Kokkos::HostSpace> prefix("geosph::diagnostics::column_prefix", ncol + 1);
+  for (int c = 0; c < ncol; ++c) prefix(c + 1) = prefix(c) + vol(c);
+  auto sum = [&](int a, int b) { return b < a ? 0.0 : prefix(b + 1) - prefix(a); };  // columns a..b
   auto clamp = [&](long k) { return int(k < 0 ? 0 : (k >= ncol ? ncol - 1 : k)); };
   int sure = -1;
   const IntView flag("geosph::diagnostics::front_candidate", ncol);
