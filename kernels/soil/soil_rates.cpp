@@ -219,9 +219,10 @@ void compute_soil_rates(const Particles<D>& P, const CellGrid<D>& grid, const So
   Kokkos::parallel_for("geosph::soil::rates",
                        Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.soil_begin(), P.soil_end()),
                        SoilRates<D>{P, grid, soils, walls, prm});
-  Kokkos::parallel_for("geosph::soil::wall_friction",
-                       Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
-                       SoilWallFriction<D>{P, grid, walls, prm});
+  if (prm.friction_walls)  // without one every particle would return at once
+    Kokkos::parallel_for("geosph::soil::wall_friction",
+                         Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
+                         SoilWallFriction<D>{P, grid, walls, prm});
 }
 
 template void compute_artificial_stress<2>(const Particles<2>&, const SoilTable&);

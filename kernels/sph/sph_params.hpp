@@ -20,6 +20,7 @@ struct SphParams {
   Real delta = 0;  // delta-SPH coefficient
   // soil
   Real dp = 1;                     // initial particle spacing (the soil walls' contact distance)
+  bool friction_walls = false;     // some wall is a Coulomb-friction wall (the soil's friction pass runs)
   Real W_dp = 1;                   // W at the initial spacing: f_ij = W(r_ij) / W(dp) (artificial stress)
   bool gradient_correction = true; // velocity gradient with the kernel-gradient correction (Bonet & Lok 1999)
   Real damping = 0;                // 1/s: soil acceleration -= damping v (gravity-ramp initialisation)

@@ -85,6 +85,7 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
                           : w.slip == Slip::FreeSlip ? WallSlip::FreeSlip
                                                      : WallSlip::Friction;
     wh(k) = WallMaterial{slip, w.fluid, Real(w.friction)};
+    prm_.friction_walls = prm_.friction_walls || slip == WallSlip::Friction;
   }
   Kokkos::deep_copy(walls_, wh);
 
