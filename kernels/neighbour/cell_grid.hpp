@@ -60,7 +60,9 @@ struct CellGrid {
   // ascending index (tests/unit/test_neighbour.cpp). Cells are support/reach wide; the
   // (2 reach + 1) cells of a row along axis 0 are contiguous in `sorted`, so each row is one range
   // (two where a periodic axis 0 wraps).
-  template <class F>
+  // Coincident = true also visits particles at distance 0 (other than self): water and soil
+  // carriers of a saturated soil sit on the same lattice points (coupling/).
+  template <bool Coincident = false, class F>
   KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbour(const Vec<D>& xi, int self, F&& f) const {
     int ci[D];
     for (int a = 0; a < D; ++a) ci[a] = axis_cell(xi[a], a);
@@ -113,7 +115,7 @@ struct CellGrid {
           buf_j[nbuf] = j;
           buf_r2[nbuf] = r2;
           for (int a = 0; a < D; ++a) buf_r[nbuf][a] = rij[a];
-          nbuf += (r2 < support2) & (r2 > Real(0)) & (j != self);
+          nbuf += (r2 < support2) & (Coincident | (r2 > Real(0))) & (j != self);
           if (nbuf == buffer) {
             flush(buf_j, buf_r2, buf_r, nbuf, f);
             nbuf = 0;

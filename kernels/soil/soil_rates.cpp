@@ -146,7 +146,8 @@ struct SoilRates {
   }
 };
 
-// Coulomb friction at soil walls, a second pass after SoilRates. The friction on particle i is the
+// Coulomb friction at soil walls, a pass after SoilRates and every other force on the soil (the
+// coupling's drag and buoyancy included: it caps the sum). The friction on particle i is the
 // tangential acceleration that would stop the soil's sliding against the wall over this step (the
 // other forces on i, and the sliding velocity at the start of the step relative to the wall),
 // capped at mu times the walls' normal load. Load and sliding velocity are Shepard means over the
@@ -219,10 +220,14 @@ void compute_soil_rates(const Particles<D>& P, const CellGrid<D>& grid, const So
   Kokkos::parallel_for("geosph::soil::rates",
                        Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.soil_begin(), P.soil_end()),
                        SoilRates<D>{P, grid, soils, walls, prm});
-  if (prm.friction_walls)  // without one every particle would return at once
-    Kokkos::parallel_for("geosph::soil::wall_friction",
-                         Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
-                         SoilWallFriction<D>{P, grid, walls, prm});
+}
+
+template <int D>
+void apply_soil_wall_friction(const Particles<D>& P, const CellGrid<D>& grid, const WallTable& walls,
+                              const SphParams<D>& prm) {
+  if (P.soil_end() <= P.soil_begin() || !prm.friction_walls) return;  // no friction wall: nothing to cap
+  Kokkos::parallel_for("geosph::soil::wall_friction", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
+                       SoilWallFriction<D>{P, grid, walls, prm});
 }
 
 template void compute_artificial_stress<2>(const Particles<2>&, const SoilTable&);
@@ -231,5 +236,9 @@ template void compute_soil_rates<2>(const Particles<2>&, const CellGrid<2>&, con
                                     const WallTable&, const SphParams<2>&);
 template void compute_soil_rates<3>(const Particles<3>&, const CellGrid<3>&, const SoilTable&,
                                     const WallTable&, const SphParams<3>&);
+template void apply_soil_wall_friction<2>(const Particles<2>&, const CellGrid<2>&, const WallTable&,
+                                          const SphParams<2>&);
+template void apply_soil_wall_friction<3>(const Particles<3>&, const CellGrid<3>&, const WallTable&,
+                                          const SphParams<3>&);
 
 }  // namespace geosph

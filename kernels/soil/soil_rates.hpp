@@ -4,8 +4,11 @@
 //  - compute_soil_rates: one gather per soil particle giving the density rate (continuity), the
 //    acceleration (stress divergence, artificial stress, Monaghan viscosity, gravity, wall
 //    traction limited by the wall's slip law), and the stress rate (Jaumann + Hooke + plastic)
-//    from the SPH velocity gradient. Each particle writes only itself.
-// Soil sees walls and soil; it does not see fluid (soil-water coupling is a later issue).
+//    from the SPH velocity gradient, with the effective stress (pore water acts through
+//    coupling/). Each particle writes only itself;
+//  - apply_soil_wall_friction: the Coulomb cap at friction walls, on the sum of every force
+//    on the soil, so it runs after the coupling passes.
+// Soil sees walls and soil; water reaches it only through the coupling passes.
 #pragma once
 #include "core/materials.hpp"
 #include "core/particles.hpp"
@@ -20,5 +23,9 @@ void compute_artificial_stress(const Particles<D>& P, const SoilTable& soils);
 template <int D>
 void compute_soil_rates(const Particles<D>& P, const CellGrid<D>& grid, const SoilTable& soils,
                         const WallTable& walls, const SphParams<D>& prm);
+
+template <int D>
+void apply_soil_wall_friction(const Particles<D>& P, const CellGrid<D>& grid, const WallTable& walls,
+                              const SphParams<D>& prm);
 
 }  // namespace geosph

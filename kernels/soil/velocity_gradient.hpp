@@ -8,6 +8,7 @@
 // L_ab = d v_a / d x_b; plane strain leaves row and column 2 zero.
 #pragma once
 #include "core/compat.hpp"
+#include "core/moment_matrix.hpp"
 #include "core/vec.hpp"
 #include "soil/jaumann_stress_rate.hpp"
 
@@ -56,34 +57,7 @@ struct VelocityGradientSum {
     return out;
   }
 
-  KOKKOS_INLINE_FUNCTION bool invert(Real (&Minv)[D][D]) const {
-    Real tr = 0;
-    for (int a = 0; a < D; ++a) tr += M[a][a];
-    if (!(tr > Real(0))) return false;
-    const Real scale = tr / Real(D);  // ~1 for a full support
-    if constexpr (D == 2) {
-      const Real det = M[0][0] * M[1][1] - M[0][1] * M[1][0];
-      if (!(det > Real(0.05) * scale * scale)) return false;
-      const Real id = Real(1) / det;
-      Minv[0][0] = M[1][1] * id;
-      Minv[0][1] = -M[0][1] * id;
-      Minv[1][0] = -M[1][0] * id;
-      Minv[1][1] = M[0][0] * id;
-    } else {
-      Real C[3][3];
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) {
-          const int a1 = (a + 1) % 3, a2 = (a + 2) % 3, b1 = (b + 1) % 3, b2 = (b + 2) % 3;
-          C[a][b] = M[a1][b1] * M[a2][b2] - M[a1][b2] * M[a2][b1];  // cofactor
-        }
-      const Real det = M[0][0] * C[0][0] + M[0][1] * C[0][1] + M[0][2] * C[0][2];
-      if (!(det > Real(0.05) * scale * scale * scale)) return false;
-      const Real id = Real(1) / det;
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) Minv[a][b] = C[b][a] * id;
-    }
-    return true;
-  }
+  KOKKOS_INLINE_FUNCTION bool invert(Real (&Minv)[D][D]) const { return invert_moment_matrix<D>(M, Minv); }
 };
 
 }  // namespace geosph

@@ -306,11 +306,15 @@ void Simulation<D>::evaluate_forces(double t) {
     for (int a = 0; a < D; ++a) prm_.gravity[a] = Real(f * case_.gravity[a]);
     prm_.damping = Real(t < case_.damping_until ? case_.damping : 0.0);
   }
+  // The passes of one force evaluation, in order. Each model's pass writes its own particles'
+  // rates; later passes add to the accelerations (never overwrite), so the friction cap at soil
+  // walls, last, caps the sum of every force on the soil.
   build_cell_list(grid_, P_.x, P_.n);
   extrapolate_wall_state(P_, grid_, fluids_, walls_, prm_);
   compute_artificial_stress(P_, soils_);
   compute_fluid_rates(P_, grid_, fluids_, prm_);
   compute_soil_rates(P_, grid_, soils_, walls_, prm_);
+  apply_soil_wall_friction(P_, grid_, walls_, prm_);
 }
 
 template <int D>
