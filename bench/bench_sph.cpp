@@ -43,7 +43,8 @@ void BM_AdamiWalls(benchmark::State& state) {
   auto sim = dam_break<D>(int(state.range(0)));
   auto& P = sim->particle_views();
   for (auto _ : state) {
-    extrapolate_wall_state(P, sim->grid(), sim->fluid_table(), sim->wall_table(), sim->sph_params());
+    extrapolate_wall_state(P, sim->grid(), sim->fluid_table(), sim->wall_table(), sim->soil_table(),
+                           sim->sph_params());
     Kokkos::fence();
   }
   state.SetItemsProcessed(state.iterations() * P.n_wall);

@@ -6,6 +6,8 @@ add_library(geosph_kernels STATIC
   boundary/adami_wall.cpp
   boundary/wall_motion.cpp
   soil/soil_rates.cpp
+  coupling/porosity.cpp
+  coupling/interaction.cpp
   integrate/predictor_corrector.cpp
   diagnostics/step_scan.cpp
   diagnostics/probes.cpp)

@@ -25,6 +25,7 @@ endfunction()
 geosph_gtest(unit_neighbour unit/test_neighbour.cpp)
 geosph_gtest(unit_kernels unit/test_kernels.cpp unit/test_particles.cpp unit/test_gauge.cpp)
 geosph_gtest(unit_case unit/test_case.cpp unit/test_convergence.cpp)
+geosph_gtest(unit_coupling unit/test_coupling.cpp)
 geosph_gtest(unit_soil_kernels unit/test_soil_kernels.cpp unit/test_soil_rates.cpp unit/test_soil_sph.cpp
             unit/test_deposit_front.cpp)
 geosph_gtest(regression_still_water regression/test_still_water.cpp)
@@ -34,9 +35,12 @@ geosph_gtest(regression_soil_wave regression/test_soil_wave.cpp)
 geosph_gtest(regression_soil_at_rest regression/test_soil_at_rest.cpp)
 geosph_gtest(regression_soil_collapse regression/test_soil_collapse.cpp)
 geosph_gtest(regression_moving_walls regression/test_moving_walls.cpp)
+geosph_gtest(regression_seepage regression/test_seepage.cpp)
+geosph_gtest(regression_submerged_column regression/test_submerged_column.cpp)
 set_tests_properties(regression_still_water regression_dam_break regression_restart
                      regression_soil_wave regression_soil_at_rest regression_soil_collapse
-                     regression_moving_walls PROPERTIES LABELS regression)
+                     regression_moving_walls regression_seepage
+                     regression_submerged_column PROPERTIES LABELS regression)
 
 add_test(NAME cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:geosph>
@@ -73,4 +77,4 @@ set_tests_properties(cli_bad_input cli_thread_determinism cli_interrupt cli_swee
                      ENVIRONMENT "OMP_PROC_BIND=false" LABELS cli)
 # Quick tests (seconds each): what CI also runs in the float and debug presets.
 set_tests_properties(cli_bad_input cli_interrupt cli_bootstrap_missing_package PROPERTIES LABELS "cli;quick")
-set_tests_properties(unit_neighbour unit_kernels unit_case unit_soil_kernels PROPERTIES LABELS "unit;quick")
+set_tests_properties(unit_neighbour unit_kernels unit_case unit_coupling unit_soil_kernels PROPERTIES LABELS "unit;quick")

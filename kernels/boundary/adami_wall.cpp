@@ -11,14 +11,18 @@ struct AdamiWall {
   CellGrid<D> grid;
   FluidTable fluids;
   WallTable walls;
+  SoilTable soils;
   SphParams<D> prm;
 
   KOKKOS_INLINE_FUNCTION void operator()(int w) const {
+    const bool porous = P.coupling_fields;
     const Vec<D> x_w = load<D>(P.x, w);
     const Vec<D> v_w = load<D>(P.v, w);
     const WallMaterial wm = walls(P.mat(w));
     Real sumW = 0, sumPW = 0, sumWs = 0, sumWall = 0;
     Vec<D> sumRhoRW = Vec<D>::zero(), sumRhoRWs = Vec<D>::zero(), sumVW = Vec<D>::zero();
+    Real sumWallS = 0;
+    Vec<D> sumVWS = Vec<D>::zero();
     Vec<D> sumGrad = Vec<D>::zero();  // points from the wall into the fluid / soil
     Vec<D> sumGradWall = Vec<D>::zero();  // along the wall's own normal (the wall's geometry)
     SymTensor sumSigW = SymTensor::zero();
@@ -31,17 +35,27 @@ struct AdamiWall {
         return;
       }
       const Real W = prm.kernel.W(r);
-      sumWall += W;
-      sumVW += W * load<D>(P.v, j);
+      // soil and water in one case: each phase mirrors its own velocity (vg water, vg_soil soil)
+      if (porous && kind_j == int(Kind::Soil)) {
+        sumWallS += W;
+        sumVWS += W * load<D>(P.v, j);
+      } else {
+        sumWall += W;
+        sumVW += W * load<D>(P.v, j);
+      }
       sumGrad += (P.m(j) / P.rho(j) * prm.kernel.dWdr_over_r(r)) * r_wj;
       if (kind_j == int(Kind::Fluid)) {
+        // the true water density: rho~ / n in a coupled case
+        const Real rho_j = porous ? P.rho(j) / P.porosity(j) : P.rho(j);
         sumW += W;
         sumPW += P.p(j) * W;
-        sumRhoRW += (P.rho(j) * W) * r_wj;
+        sumRhoRW += (rho_j * W) * r_wj;
       } else {
+        // effective stress: under water the soil weighs its buoyant density rho (1 - wet rho_w / rho_g)
+        const Real rho_j = porous ? P.rho(j) * (Real(1) - P.wet(j) * soils(P.mat(j)).buoyancy_ratio) : P.rho(j);
         sumWs += W;
         sumSigW = sumSigW + W * load_tensor(P.sigma, j);
-        sumRhoRWs += (P.rho(j) * W) * r_wj;
+        sumRhoRWs += (rho_j * W) * r_wj;
       }
     });
     const Vec<D> g_rel = prm.gravity - load<D>(P.a, w);
@@ -72,6 +86,13 @@ struct AdamiWall {
       }
       store_tensor(P.sigma, w, sig);
     }
+    store<D>(P.vg, w, ghost_velocity(wm, v_w, sumWall, sumVW, sumGradWall, sumGrad));
+    if (porous) store<D>(P.vg_soil, w, ghost_velocity(wm, v_w, sumWallS, sumVWS, sumGradWall, sumGrad));
+  }
+
+  KOKKOS_INLINE_FUNCTION Vec<D> ghost_velocity(const WallMaterial& wm, const Vec<D>& v_w, Real sumWall,
+                                               const Vec<D>& sumVW, const Vec<D>& sumGradWall,
+                                               const Vec<D>& sumGrad) const {
     const Vec<D> vt = sumWall > Real(0) ? (Real(1) / sumWall) * sumVW : v_w;
     Vec<D> vg = Real(2) * v_w - vt;  // no-slip: mirrored
     if (wm.slip != WallSlip::NoSlip) {
@@ -90,22 +111,22 @@ struct AdamiWall {
       vg = vt;
       if (n2 > Real(0)) vg += (Real(2) * dot(v_w - vt, n) / n2) * n;
     }
-    store<D>(P.vg, w, vg);
+    return vg;
   }
 };
 
 template <int D>
 void extrapolate_wall_state(const Particles<D>& P, const CellGrid<D>& grid,
-                            const FluidTable& fluids, const WallTable& walls,
+                            const FluidTable& fluids, const WallTable& walls, const SoilTable& soils,
                             const SphParams<D>& prm) {
   if (P.n_wall <= 0) return;
   Kokkos::parallel_for("geosph::boundary::adami_wall", Kokkos::RangePolicy<>(0, P.n_wall),
-                       AdamiWall<D>{P, grid, fluids, walls, prm});
+                       AdamiWall<D>{P, grid, fluids, walls, soils, prm});
 }
 
 template void extrapolate_wall_state<2>(const Particles<2>&, const CellGrid<2>&, const FluidTable&,
-                                        const WallTable&, const SphParams<2>&);
+                                        const WallTable&, const SoilTable&, const SphParams<2>&);
 template void extrapolate_wall_state<3>(const Particles<3>&, const CellGrid<3>&, const FluidTable&,
-                                        const WallTable&, const SphParams<3>&);
+                                        const WallTable&, const SoilTable&, const SphParams<3>&);
 
 }  // namespace geosph

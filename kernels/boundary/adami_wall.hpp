@@ -22,7 +22,7 @@ namespace geosph {
 
 template <int D>
 void extrapolate_wall_state(const Particles<D>& P, const CellGrid<D>& grid,
-                            const FluidTable& fluids, const WallTable& walls,
+                            const FluidTable& fluids, const WallTable& walls, const SoilTable& soils,
                             const SphParams<D>& prm);
 
 }  // namespace geosph

@@ -48,10 +48,17 @@ struct Particles {
   VectorView<D> wall_n;     // wall normal, from the walls into the soil
   IntView wall_near;        // nearest friction-wall particle; -1 when none
   ScalarView friction_load; // the friction's normal load, relaxed over slip (state); < 0: not touching
+  // soil and water in one case (coupling/; with [coupling] model = "none" n stays 1, wet 0)
+  ScalarView porosity;      // smoothed porosity n at soil and water particles (state: the EOS uses it)
+  VectorView<D> vg_soil;    // walls: the velocity the soil sees (vg is the water's)
+  ScalarView wet;           // soil: fraction of the carrier's support filled with water, [0, 1]
+  VectorView<D> coupling_force;  // soil and water: the interaction force (N) of the last evaluation
+  ScalarView water_weight;  // soil: sum over water of V_j W, the normalisation of its spread
   int n = 0;          // particles in use
   int n_wall = 0;     // walls are [0, n_wall), soil [n_wall, n_wall + n_soil), fluid after
   int n_soil = 0;
   bool soil_fields = false;  // the soil fields are allocated
+  bool coupling_fields = false;  // the coupling fields are allocated (soil and water in one case)
 
   int capacity() const { return int(m.extent(0)); }
   int soil_begin() const { return n_wall; }
@@ -88,10 +95,18 @@ struct Particles {
       f("geosph::wall_near", wall_near);
       f("geosph::friction_load", friction_load);
     }
+    if (coupling_fields) {
+      f("geosph::porosity", porosity);
+      f("geosph::vg_soil", vg_soil);
+      f("geosph::wet", wet);
+      f("geosph::coupling_force", coupling_force);
+      f("geosph::water_weight", water_weight);
+    }
   }
 
-  void allocate(int cap, bool with_soil) {
+  void allocate(int cap, bool with_soil, bool with_coupling = false) {
     soil_fields = with_soil;
+    coupling_fields = with_coupling;
     for_each_field([cap](const auto& label, auto& view) {  // label: a string literal
       using V = std::decay_t<decltype(view)>;
       view = V(label, cap);

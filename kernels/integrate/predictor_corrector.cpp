@@ -39,6 +39,14 @@ KOKKOS_INLINE_FUNCTION void correct_motion(const Particles<D>& Q, const CellGrid
   Q.rho(i) = Q.rho0(i) + dt * Q.drho(i);
 }
 
+// The water's pressure from the equation of state: on rho~ / n in a coupled case (rho~ = n rho_w
+// is the superficial density the particle carries).
+template <int D>
+KOKKOS_INLINE_FUNCTION Real fluid_pressure(const Particles<D>& Q, const FluidTable& fluids, int i) {
+  const Real rho = Q.coupling_fields ? Q.rho(i) / Q.porosity(i) : Q.rho(i);
+  return tait_pressure(fluids(Q.mat(i)), rho);
+}
+
 // Deviatoric distance the return mapping moved the stress, as an equivalent plastic strain
 // sqrt(2/3) |delta s| / (2 G).
 KOKKOS_INLINE_FUNCTION Real returned_strain(const SymTensor& trial, const SymTensor& back, Real G) {
@@ -63,12 +71,13 @@ void predict(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& f
         "geosph::integrate::predict", Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()),
         KOKKOS_LAMBDA(int i) {
           detail::predict_motion(Q, g, i, half);
-          Q.p(i) = tait_pressure(fluids(Q.mat(i)), Q.rho(i));
+          Q.p(i) = detail::fluid_pressure(Q, fluids, i);
         });
   if (P.soil_end() > P.soil_begin())
     Kokkos::parallel_for(
         "geosph::integrate::predict_soil", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
         KOKKOS_LAMBDA(int i) {
+          if (soils(Q.mat(i)).fixed) return;  // a rigid skeleton: state held
           detail::predict_motion(Q, g, i, half);
           const SymTensor s = load_tensor(Q.sigma, i);
           store_tensor(Q.sigma0, i, s);
@@ -87,14 +96,15 @@ void correct(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& f
         "geosph::integrate::correct", Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()),
         KOKKOS_LAMBDA(int i) {
           detail::correct_motion(Q, g, i, dt);
-          Q.p(i) = tait_pressure(fluids(Q.mat(i)), Q.rho(i));
+          Q.p(i) = detail::fluid_pressure(Q, fluids, i);
         });
   if (P.soil_end() > P.soil_begin())
     Kokkos::parallel_for(
         "geosph::integrate::correct_soil", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
         KOKKOS_LAMBDA(int i) {
-          detail::correct_motion(Q, g, i, dt);
           const SoilMaterial s = soils(Q.mat(i));
+          if (s.fixed) return;
+          detail::correct_motion(Q, g, i, dt);
           const SymTensor trial = load_tensor(Q.sigma0, i) + dt * load_tensor(Q.dsigma, i);
           const SymTensor back = s.yield.return_to_yield(trial);
           store_tensor(Q.sigma, i, back);
@@ -105,11 +115,12 @@ void correct(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& f
 template <int D>
 void update_fluid_pressure(const Particles<D>& P, const FluidTable& fluids) {
   if (P.fluid_end() <= P.fluid_begin()) return;
-  auto rho = P.rho, p = P.p;
+  auto rho = P.rho, p = P.p, n = P.porosity;
   auto mat = P.mat;
+  const bool porous = P.coupling_fields;
   Kokkos::parallel_for(
       "geosph::integrate::pressure", Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()),
-      KOKKOS_LAMBDA(int i) { p(i) = tait_pressure(fluids(mat(i)), rho(i)); });
+      KOKKOS_LAMBDA(int i) { p(i) = tait_pressure(fluids(mat(i)), porous ? rho(i) / n(i) : rho(i)); });
 }
 
 template void predict<2>(const Particles<2>&, const CellGrid<2>&, const FluidTable&, const SoilTable&, Real);

@@ -75,7 +75,7 @@ struct SoilRates {
       const Real m_eff = V_j * rho_j;  // = m_j for soil; the mirrored mass for walls
       const Vec<D> v_j = load<D>(P.v, j);
       drho += continuity_term(m_eff, v_i - v_j, gradW);  // walls: their own velocity
-      const Vec<D> vv_j = wall ? load<D>(P.vg, j) : v_j;  // walls: slip-law velocity
+      const Vec<D> vv_j = wall ? load<D>(P.coupling_fields ? P.vg_soil : P.vg, j) : v_j;  // walls: slip-law velocity
       vg.add(V_j, vv_j - v_i, r_ij, gradW);
       const SymTensor sig_j = load_tensor(P.sigma, j);
       Vec<D> f = stress_acceleration<D>(m_eff, inv_rho_i / rho_j, sig_i + sig_j, gradW);

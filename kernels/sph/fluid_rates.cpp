@@ -7,7 +7,12 @@
 
 namespace geosph {
 
-template <int D>
+// Porous = true in a coupled case: rho is the superficial density rho~ = n rho_w (seed 003 eq 3),
+// which the continuity equation carries and the pressure term divides by (-grad p / rho~, eq 4);
+// the density diffusion acts on the true density rho~ / n, so it does not smear the porosity
+// step at a soil surface. Soil particles are not water: the fluid skips them (coupling/ passes
+// the forces between the phases).
+template <int D, bool Porous>
 struct FluidRates {
   Particles<D> P;
   CellGrid<D> grid;
@@ -24,11 +29,14 @@ struct FluidRates {
     const bool diffuse = prm.diffusion != DensityDiffusion::None;
     Real drho = 0;
     Vec<D> acc = prm.gravity;
+    const Real n_i = Porous ? P.porosity(i) : Real(1);
     grid.for_each_neighbour(x_i, i, [&](int j, const Vec<D>& r_ij, Real r) GEOSPH_INLINE_LAMBDA {
+      const int kind_j = P.kind(j);
+      if (kind_j == int(Kind::Soil)) return;
       const Real F = prm.kernel.dWdr_over_r(r);
       const Vec<D> gradW = F * r_ij;
       const Real m_j = P.m(j), rho_j = P.rho(j), inv_rho_j = Real(1) / rho_j;
-      const bool wall = P.kind(j) == int(Kind::Wall);
+      const bool wall = kind_j == int(Kind::Wall);
       // continuity uses the wall's own velocity, viscosity the Adami-extrapolated one
       const Vec<D> v_j = load<D>(P.v, j);
       drho += continuity_term(m_j, v_i - v_j, gradW);
@@ -36,8 +44,13 @@ struct FluidRates {
       if (!wall) {
         const int mat_j = P.mat(j);
         if (mat_j != mat_i) c_j = fluids(mat_j).c0;
-        if (diffuse)
-          drho += density_diffusion_term(diff, prm.gravity, rho_i, rho_j, m_j * inv_rho_j, r_ij, F);
+        if (diffuse) {
+          if (Porous)
+            drho += n_i * density_diffusion_term(diff, prm.gravity, rho_i / n_i, rho_j / P.porosity(j),
+                                                 m_j * inv_rho_j, r_ij, F);
+          else
+            drho += density_diffusion_term(diff, prm.gravity, rho_i, rho_j, m_j * inv_rho_j, r_ij, F);
+        }
       }
       acc += pressure_acceleration(m_j, p_i, P.p(j), inv_rho_i * inv_rho_j, gradW);
       const Vec<D> v_ij = v_i - (wall ? load<D>(P.vg, j) : v_j);
@@ -55,9 +68,11 @@ void compute_fluid_rates(const Particles<D>& P, const CellGrid<D>& grid, const F
   if (P.fluid_end() <= P.fluid_begin()) return;
   // Dynamic schedule: work per particle varies (free surface, walls); results do not depend on it
   // because each particle writes only itself.
-  Kokkos::parallel_for("geosph::sph::fluid_rates",
-                       Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.fluid_begin(), P.fluid_end()),
-                       FluidRates<D>{P, grid, fluids, prm});
+  const Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>> range(P.fluid_begin(), P.fluid_end());
+  if (P.coupling_fields)
+    Kokkos::parallel_for("geosph::sph::fluid_rates_porous", range, FluidRates<D, true>{P, grid, fluids, prm});
+  else
+    Kokkos::parallel_for("geosph::sph::fluid_rates", range, FluidRates<D, false>{P, grid, fluids, prm});
 }
 
 template void compute_fluid_rates<2>(const Particles<2>&, const CellGrid<2>&, const FluidTable&,

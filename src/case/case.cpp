@@ -67,8 +67,13 @@ void read_viscosity(Section& s, double& alpha, double& beta) {
 }
 
 void read_soil(Section& m, Case& c, SoilSpec& s) {
-  s.density = m.number("density");
-  if (!(s.density > 0)) m.fail("density", "must be > 0 (kg/m^3)");
+  if (m.has("grain_density") && m.has("density"))
+    m.fail("density", "give density (dry soil) or grain_density with porosity (density = (1 - porosity) "
+                      "grain_density), not both");
+  if (!m.has("grain_density")) {
+    s.density = m.number("density");
+    if (!(s.density > 0)) m.fail("density", "must be > 0 (kg/m^3)");
+  }
   s.E = m.number("E");
   if (!(s.E > 0)) m.fail("E", "Young's modulus must be > 0 (Pa)");
   s.nu = m.number("nu");
@@ -90,6 +95,29 @@ void read_soil(Section& m, Case& c, SoilSpec& s) {
   read_viscosity(m, s.alpha, s.beta);
   s.K0 = m.number("K0", 0.0);
   if (s.K0 < 0) m.fail("K0", "must be >= 0 (0 = nu / (1 - nu))");
+  // saturable soil: grain density and porosity give the partial density
+  if (m.has("grain_density") || m.has("porosity")) {
+    s.grain_density = m.number("grain_density");
+    if (!(s.grain_density > 0)) m.fail("grain_density", "must be > 0 (kg/m^3)");
+    s.porosity = m.number("porosity");
+    if (!(s.porosity > 0 && s.porosity < 1)) m.fail("porosity", "must lie in (0, 1)");
+  }
+  if (m.has("grain_diameter")) {
+    s.grain_diameter = m.number("grain_diameter");
+    if (!(s.grain_diameter > 0)) m.fail("grain_diameter", "must be > 0 (m)");
+  }
+  if (m.has("permeability") && m.has("hydraulic_conductivity"))
+    m.fail("hydraulic_conductivity", "give permeability (m^2) or hydraulic_conductivity (m/s), not both");
+  if (m.has("permeability")) {
+    s.permeability = m.number("permeability");
+    if (!(s.permeability > 0)) m.fail("permeability", "must be > 0 (intrinsic, m^2)");
+  }
+  if (m.has("hydraulic_conductivity")) {
+    s.hydraulic_conductivity = m.number("hydraulic_conductivity");
+    if (!(s.hydraulic_conductivity > 0)) m.fail("hydraulic_conductivity", "must be > 0 (m/s)");
+  }
+  s.fixed = m.boolean("fixed", false);
+  if (s.saturable()) s.density = (1 - s.porosity) * s.grain_density;
 }
 
 void read_materials(Section& root, Case& c) {
@@ -118,6 +146,8 @@ void read_materials(Section& root, Case& c) {
       if (f.c0 < 0) m.fail("c0", "must be >= 0 (0 = 10 x the expected maximum speed)");
       f.gamma = m.number("gamma", 7.0);
       if (!(f.gamma > 0)) m.fail("gamma", "must be > 0");
+      f.viscosity = m.number("viscosity", 1.0e-3);
+      if (!(f.viscosity > 0)) m.fail("viscosity", "the dynamic viscosity must be > 0 (Pa s)");
       c.fluids.push_back(f);
     } else if (model == "drucker_prager") {
       SoilSpec s;
@@ -359,19 +389,65 @@ void read_motions(Section& root, Case& c) {
   ms.finish();
 }
 
-// Soil and water in one case need the soil-water coupling, which GeoSPH does not have yet: run
-// side by side, the water would take soil neighbours for water and the soil would never feel the
-// water. Such a case stops here, naming a region of each.
-void reject_soil_with_water(const Case& c) {
+// [coupling]: how soil and water regions interact (coupling/). Read only when the case holds both;
+// every soil material a region uses then needs what the chosen drag law reads.
+void read_coupling(Section& root, Case& c) {
   const RegionSpec *soil = nullptr, *water = nullptr;
   for (const auto& r : c.regions) {
     if (r.is_soil && !soil) soil = &r;
     if (!r.is_soil && !r.is_wall && !water) water = &r;
   }
-  if (soil && water)
-    throw InputError(c.file + ": [geometry." + soil->name + "] is soil and [geometry." + water->name +
-                     "] is water: soil-water coupling is not implemented yet, so a case may hold "
-                     "soil or water, not both");
+  if (!(soil && water)) {
+    if (root.has("coupling")) {
+      Section k = root.table("coupling");
+      k.fail_section("needs both soil and water regions in [geometry]");
+    }
+    return;
+  }
+  c.coupling.mixed = true;
+  Section k = root.table("coupling");
+  const std::string model = k.text("model", "mixture");
+  if (model == "mixture") c.coupling.model = CouplingModel::Mixture;
+  else if (model == "seed003_eq8") c.coupling.model = CouplingModel::Seed003Eq8;
+  else if (model == "none") c.coupling.model = CouplingModel::None;
+  else k.fail("model", "must be \"mixture\", \"seed003_eq8\" or \"none\", not '" + model + "'");
+  c.coupling.active = c.coupling.model != CouplingModel::None;
+  const std::string drag = k.text("drag", "ergun");
+  if (drag == "darcy") c.coupling.drag = DragLaw::Darcy;
+  else if (drag == "kozeny_carman") c.coupling.drag = DragLaw::KozenyCarman;
+  else if (drag == "ergun") c.coupling.drag = DragLaw::Ergun;
+  else if (drag == "di_felice") c.coupling.drag = DragLaw::DiFelice;
+  else k.fail("drag", "must be \"darcy\", \"kozeny_carman\", \"ergun\" or \"di_felice\", not '" + drag + "'");
+  const std::string integ = k.text("drag_integration", "auto");
+  if (integ == "auto") c.coupling.integration = DragIntegration::Auto;
+  else if (integ == "explicit") c.coupling.integration = DragIntegration::Explicit;
+  else if (integ == "implicit") c.coupling.integration = DragIntegration::Implicit;
+  else k.fail("drag_integration", "must be \"auto\", \"explicit\" or \"implicit\"");
+  c.coupling.h_ratio = k.number("h_ratio", 1.5);
+  if (!(c.coupling.h_ratio >= 1 && c.coupling.h_ratio <= 2))
+    k.fail("h_ratio", "the porosity kernel's h over the SPH h must lie in [1, 2]");
+  c.coupling.min_porosity = k.number("min_porosity", 0.2);
+  if (!(c.coupling.min_porosity > 0 && c.coupling.min_porosity < 1)) k.fail("min_porosity", "must lie in (0, 1)");
+  c.coupling.water = water->material;
+  for (const auto& r : c.regions)
+    if (!r.is_soil && !r.is_wall && r.material != water->material)
+      k.fail_section("[geometry." + r.name + "] uses a second fluid: the coupling takes one pore fluid");
+  k.finish();
+  if (!c.coupling.active) return;
+  for (const auto& r : c.regions) {
+    if (!r.is_soil) continue;
+    const SoilSpec& s = c.soils[r.material];
+    const std::string where = c.file + ": [materials." + s.name + "] (soil of [geometry." + r.name + "]) ";
+    if (!s.saturable())
+      throw InputError(where + "needs grain_density and porosity: the case couples soil with water "
+                               "([coupling] model = \"none\" runs them uncoupled)");
+    const bool darcy_k = s.permeability > 0 || s.hydraulic_conductivity > 0;
+    if (darcy_k && c.coupling.drag != DragLaw::Darcy)
+      throw InputError(where + "gives a permeability, which only [coupling] drag = \"darcy\" uses");
+    if (!(s.grain_diameter > 0) && !(c.coupling.drag == DragLaw::Darcy && darcy_k))
+      throw InputError(where + "needs grain_diameter (m) for the drag law" +
+                       (c.coupling.drag == DragLaw::Darcy ? " (or a permeability)" : ""));
+  }
 }
 
 }  // namespace
@@ -457,7 +533,7 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   read_materials(root, c);
   read_geometry(root, c);
   read_motions(root, c);
-  reject_soil_with_water(c);
+  read_coupling(root, c);
   read_probes(root, c);
   if (!c.soils.empty() || root.has("initial_stress")) {
     Section is = root.table("initial_stress");

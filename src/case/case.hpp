@@ -17,6 +17,7 @@ struct FluidSpec {
   double density = 1000;  // rho0, kg/m^3
   double c0 = 0;          // speed of sound, m/s; 0 = 10 x the expected maximum speed
   double gamma = 7;
+  double viscosity = 1.0e-3;  // dynamic, Pa s: the drag laws and the particle Reynolds number
 };
 
 // Elasto-plastic Drucker-Prager soil (Bui et al. 2008). Angles in degrees, stresses in Pa.
@@ -29,6 +30,15 @@ struct SoilSpec {
   double as_epsilon = 0.5, as_n = 2.55;  // artificial stress (Gray et al. 2001; Bui et al. 2008)
   double alpha = 0.1, beta = 0.0;        // Monaghan viscosity between soil particles
   double K0 = 0;         // at-rest coefficient for the geostatic stress; 0 = nu / (1 - nu)
+  // Saturable soil (coupling with water, coupling/): with grain_density and porosity, `density`
+  // is the partial density (1 - porosity) grain_density and the stress is effective.
+  double grain_density = 0;  // kg/m^3; 0 = dry soil given by `density` alone
+  double porosity = 0;       // initial n0
+  double grain_diameter = 0; // m (Ergun, Di Felice, Kozeny-Carman)
+  double permeability = 0;   // intrinsic, m^2 (drag = darcy); 0 = from the other keys
+  double hydraulic_conductivity = 0;  // m/s (drag = darcy), converted with the water's mu, rho, |g|
+  bool fixed = false;        // a rigid, immobile skeleton (seepage tests): its particles never move
+  bool saturable() const { return grain_density > 0; }
 };
 
 enum class Slip { NoSlip, FreeSlip, Friction };
@@ -90,6 +100,22 @@ struct ProbeSpec {
 
 enum class InitialStress { None, Geostatic, GravityRamp };
 
+// [coupling]: soil-water interaction (coupling/, seed 003 eqs 3-9).
+enum class CouplingModel { Mixture, Seed003Eq8, None };
+enum class DragLaw { Darcy, KozenyCarman, Ergun, DiFelice };
+enum class DragIntegration { Auto, Explicit, Implicit };
+
+struct CouplingSpec {
+  bool mixed = false;   // the case has soil and water regions
+  bool active = false;  // ... and model != none: the coupling passes run
+  CouplingModel model = CouplingModel::Mixture;
+  DragLaw drag = DragLaw::Ergun;
+  DragIntegration integration = DragIntegration::Auto;
+  double h_ratio = 1.5;       // porosity smoothing length over the SPH h (the interaction passes use h)
+  double min_porosity = 0.2;  // the smoothed porosity is clamped to [min_porosity, 1]
+  int water = 0;              // index of the fluid that fills the pores
+};
+
 struct Case {
   std::string file;  // where it was read from
   int dimension = 2;
@@ -116,6 +142,7 @@ struct Case {
   std::vector<RegionSpec> regions;
   std::vector<ProbeSpec> probes;
   std::vector<MotionSpec> motions;
+  CouplingSpec coupling;
   // [initial_stress] (soil)
   InitialStress initial_stress = InitialStress::Geostatic;
   double ramp_time = 0;      // gravity_ramp: gravity grows linearly over this time

@@ -98,6 +98,7 @@ void write_snapshot(const std::string& path, const SnapshotData& s) {
       write_dataset(file, "reference_position", s.reference, 3, rt);
       write_dataset(file, "friction_load", s.friction_load, 1, rt);
     }
+    if (s.has_porosity()) write_dataset(file, "porosity", s.porosity, 1, rt);
   } catch (...) {
     H5Fclose(file);
     std::remove(tmp.c_str());
@@ -145,6 +146,7 @@ SnapshotData read_snapshot(const std::string& path) {
          read_dataset(file, "plastic_strain_rate", s.plastic_strain_rate, n, rt) &&
          read_dataset(file, "reference_position", s.reference, 3 * n, rt) &&
          read_dataset(file, "friction_load", s.friction_load, n, rt);
+  if (ok && H5Lexists(file, "porosity", H5P_DEFAULT) > 0) ok = read_dataset(file, "porosity", s.porosity, n, rt);
   H5Fclose(file);
   if (!ok)
     throw InputError(path + ": not a complete GeoSPH snapshot (missing or mismatched datasets; "
@@ -205,6 +207,9 @@ void write_xdmf(const std::string& path, const std::vector<XdmfEntry>& entries) 
         << "<Attribute Name=\"reference_position\" AttributeType=\"Vector\" Center=\"Node\">"
         << item("reference_position", 3, "Float", prec) << "</Attribute>\n";
     }
+    if (e.porous)
+      x << "<Attribute Name=\"porosity\" AttributeType=\"Scalar\" Center=\"Node\">"
+        << item("porosity", 1, "Float", prec) << "</Attribute>\n";
     const char* ints[] = {"material", "kind"};
     for (const char* v : ints)
       x << "<Attribute Name=\"" << v << "\" AttributeType=\"Scalar\" Center=\"Node\">"

@@ -20,8 +20,10 @@ struct SnapshotData {
   // soil cases only (empty otherwise); tensors as N x 6 in XDMF Tensor6 order xx xy xz yy yz zz
   std::vector<Real> stress, stress_rate, plastic_strain, plastic_strain_rate, reference;
   std::vector<Real> friction_load;  // state of the soil walls' friction (soil/soil_rates.cpp)
+  std::vector<Real> porosity;       // coupled soil-water cases only: the smoothed porosity n
   std::size_t size() const { return m.size(); }
   bool has_soil() const { return !stress.empty(); }
+  bool has_porosity() const { return !porosity.empty(); }
 };
 
 // Writes atomically (temporary name, then rename). Throws RunError on failure.
@@ -36,6 +38,7 @@ struct XdmfEntry {
   double time;
   std::size_t particles;
   bool soil = false;  // holds the soil fields (stress, plastic strain, displacement reference)
+  bool porous = false;  // holds the porosity (coupled soil-water cases)
 };
 void write_xdmf(const std::string& path, const std::vector<XdmfEntry>& entries);
 

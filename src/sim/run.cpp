@@ -105,7 +105,7 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
       std::size_t count = 0;
       bool soil = false;
       if (read_snapshot_header((out / snapshot_name(k)).string(), t, count, soil) && t <= s.time)
-        index.push_back({snapshot_name(k), t, count, soil});
+        index.push_back({snapshot_name(k), t, count, soil, sim.particle_views().coupling_fields});
     }
   } else {
     for (const auto& e : fs::directory_iterator(out, ec)) {  // stale files of an earlier run
@@ -148,7 +148,8 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
         r.first_failure_time = sim.time();
       }
     }
-    index.push_back({name, sim.time(), std::size_t(sim.particles()), sim.particle_views().soil_fields});
+    index.push_back({name, sim.time(), std::size_t(sim.particles()), sim.particle_views().soil_fields,
+                     sim.particle_views().coupling_fields});
     write_xdmf((out / "particles.xdmf").string(), index);
     write_file_atomically((out / "probes.csv").string(), probes_csv(r));
     r.last_snapshot = (out / name).string();

@@ -8,6 +8,8 @@
 
 #include "boundary/adami_wall.hpp"
 #include "boundary/wall_motion.hpp"
+#include "coupling/interaction.hpp"
+#include "coupling/porosity.hpp"
 #include "diagnostics/probes.hpp"
 #include "geometry/fill.hpp"
 #include "integrate/predictor_corrector.hpp"
@@ -79,8 +81,21 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
     c_soil_.push_back(cp);
     c_max_ = std::max(c_max_, cp);
     visc_max_ = std::max(visc_max_, s.alpha * cp);
-    sh(k) = SoilMaterial{Real(s.density), el, DruckerPrager::make(s.c, s.phi * deg, s.psi * deg, fit),
-                         Real(cp),        Real(s.as_epsilon), Real(s.as_n), Real(s.alpha), Real(s.beta)};
+    // as a carrier: the Darcy permeability given, from the hydraulic conductivity (with the pore
+    // water's mu, rho and |g|, 9.81 when gravity is zero), or Kozeny-Carman's from d and n0
+    double k_perm = s.permeability, ratio = 0;
+    if (c.coupling.active) {
+      const FluidSpec& w = c.fluids[c.coupling.water];
+      if (k_perm == 0 && s.hydraulic_conductivity > 0)
+        k_perm = s.hydraulic_conductivity * w.viscosity / (w.density * (gmag > 0 ? gmag : 9.81));
+      if (k_perm == 0 && s.grain_diameter > 0)
+        k_perm = std::pow(s.porosity, 3) * s.grain_diameter * s.grain_diameter / (150 * std::pow(1 - s.porosity, 2));
+      ratio = w.density / s.grain_density;
+    }
+    sh(k) = SoilMaterial{Real(s.density),    el, DruckerPrager::make(s.c, s.phi * deg, s.psi * deg, fit),
+                         Real(cp),           Real(s.as_epsilon), Real(s.as_n), Real(s.alpha), Real(s.beta),
+                         Real(s.grain_density), Real(s.grain_diameter), Real(k_perm), Real(ratio),
+                         s.fixed ? 1 : 0};
   }
   Kokkos::deep_copy(soils_, sh);
   walls_ = WallTable("geosph::walls", std::max<std::size_t>(c.walls.size(), 1));
@@ -111,6 +126,14 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
     mo.duration = ms.duration;
   }
   Kokkos::deep_copy(motions_, mh);
+  // Water in the pores carries rho~ = n rho_w: its sound speed there is c0 / sqrt(n)
+  // (dp/drho~ = c0^2 / n), above the clear water's.
+  if (c.coupling.active) {
+    double n_min = 1;
+    for (const auto& s : c.soils)
+      if (s.saturable()) n_min = std::min(n_min, s.porosity);
+    c_max_ = std::max(c_max_, c0_[c.coupling.water] / std::sqrt(n_min));
+  }
 
   // Domain and cells.
   {
@@ -122,11 +145,14 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
       per[a] = c.periodic[a];
     }
     grid_ = make_cell_grid<D>(lo, hi, per, support);
+    const double support_c = c.coupling.h_ratio * support;
+    if (c.coupling.active) grid_c_ = make_cell_grid<D>(lo, hi, per, support_c);
     const int reach = CellGrid<D>::reach;
     for (int a = 0; a < D; ++a)
-      if (per[a] && grid_.nc[a] < 2 * reach + 1)
+      if (per[a] && (grid_.nc[a] < 2 * reach + 1 || (c.coupling.active && grid_c_.nc[a] < 2 * reach + 1)))
         throw InputError(c.file + ": [domain] periodic axis " + std::to_string(a) + " must be at least " +
-                         std::to_string((2 * reach + 1) * support / reach) + " m long for this h");
+                         std::to_string((2 * reach + 1) * (c.coupling.active ? support_c : support) / reach) +
+                         " m long for this h" + (c.coupling.active ? " and [coupling] h_ratio" : ""));
     if (grid_.ncells < 0 || grid_.ncells > 200000000)
       throw InputError(c.file + ": [domain] is too large for dp (over 2e8 cells): shrink it or raise dp");
   }
@@ -137,7 +163,7 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
     n_wall += hp.kind[i] == int(Kind::Wall);
     n_soil += hp.kind[i] == int(Kind::Soil);
   }
-  P_.allocate(n, !c.soils.empty());
+  P_.allocate(n, !c.soils.empty(), c.coupling.mixed);
   P_.n = n;
   P_.n_wall = n_wall;
   P_.n_soil = n_soil;
@@ -191,6 +217,7 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
   Kokkos::deep_copy(P_.p, p);
   Kokkos::deep_copy(P_.mat, mat);
   Kokkos::deep_copy(P_.kind, kind);
+  if (P_.coupling_fields) Kokkos::deep_copy(P_.porosity, Real(1));
   if (P_.soil_fields) {
     Kokkos::deep_copy(P_.X, P_.x);
     Kokkos::deep_copy(P_.friction_load, Real(-1));  // no wall load yet (soil/soil_rates.cpp)
@@ -210,6 +237,23 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
   prm_.dp = Real(dp);
   prm_.W_dp = prm_.kernel.W(Real(dp));
   prm_.gradient_correction = c.gradient_correction;
+  if (c.coupling.active) {
+    cp_.porosity_kernel = SmoothingKernel<D>::make(
+        c.kernel == "cubic_spline" ? KernelType::CubicSpline : KernelType::WendlandC2, Real(c.coupling.h_ratio * h));
+    cp_.kernel = prm_.kernel;
+    cp_.gravity = prm_.gravity;
+    cp_.model = c.coupling.model == CouplingModel::Seed003Eq8 ? InteractionModel::Seed003Eq8 : InteractionModel::Mixture;
+    cp_.drag = c.coupling.drag == DragLaw::Darcy          ? DragModel::Darcy
+               : c.coupling.drag == DragLaw::KozenyCarman ? DragModel::KozenyCarman
+               : c.coupling.drag == DragLaw::Ergun        ? DragModel::Ergun
+                                                          : DragModel::DiFelice;
+    cp_.stepping = c.coupling.integration == DragIntegration::Explicit   ? DragStepping::Explicit
+                   : c.coupling.integration == DragIntegration::Implicit ? DragStepping::Implicit
+                                                                         : DragStepping::Auto;
+    cp_.min_porosity = Real(c.coupling.min_porosity);
+    cp_.mu = Real(c.fluids[c.coupling.water].viscosity);
+    cp_.rho_w = Real(c.fluids[c.coupling.water].density);
+  }
 
   // Thickness fronts measure per unit width across the flow: 1 in 2D (plane strain, per unit
   // depth), in 3D the soil's initial extent along the other horizontal axis (one dp added for
@@ -279,15 +323,31 @@ void Simulation<D>::set_initial_stress(const HostParticles& hp) {
                                  D == 3 ? std::llround((hp.x[i][1] - x0[1]) / dp) : 0};
     columns[key].push_back(i);
   }
+  // Under water (a coupled case: below the highest water particle of the column) the effective
+  // stress carries the buoyant weight rho (1 - rho_w / rho_g) g per unit depth.
+  std::map<std::array<long long, 2>, double> water_top;
+  if (case_.coupling.active)
+    for (int i = 0; i < int(hp.size()); ++i) {
+      if (hp.kind[i] != int(Kind::Fluid)) continue;
+      std::array<long long, 2> key{std::llround((hp.x[i][0] - x0[0]) / dp),
+                                   D == 3 ? std::llround((hp.x[i][1] - x0[1]) / dp) : 0};
+      auto it = water_top.find(key);
+      const double top = hp.x[i][D - 1] + 0.5 * dp;
+      if (it == water_top.end()) water_top[key] = top;
+      else it->second = std::max(it->second, top);
+    }
+  const double rho_w = case_.coupling.active ? case_.fluids[case_.coupling.water].density : 0.0;
   auto sigma = Kokkos::create_mirror_view(P_.sigma);
   Kokkos::deep_copy(sigma, Real(0));
   for (auto& col : columns) {
     auto& ids = col.second;
     std::sort(ids.begin(), ids.end(), [&](int a, int b) { return hp.x[a][D - 1] > hp.x[b][D - 1]; });
+    const auto top = water_top.find(col.first);
     double above = 0;  // weight per unit area of the rows above
     for (int i : ids) {
       const SoilSpec& s = case_.soils[hp.material[i]];
-      const double own = s.density * g * dp;
+      const bool submerged = top != water_top.end() && hp.x[i][D - 1] < top->second && s.saturable();
+      const double own = s.density * (submerged ? 1 - rho_w / s.grain_density : 1.0) * g * dp;
       const double sv = -(above + 0.5 * own);
       above += own;
       const double K0 = s.K0 > 0 ? s.K0 : s.nu / (1 - s.nu);
@@ -310,11 +370,36 @@ void Simulation<D>::evaluate_forces(double t) {
   // rates; later passes add to the accelerations (never overwrite), so the friction cap at soil
   // walls, last, caps the sum of every force on the soil.
   build_cell_list(grid_, P_.x, P_.n);
-  extrapolate_wall_state(P_, grid_, fluids_, walls_, prm_);
+  if (coupled()) {  // porosity first: the water's pressure and the walls' extrapolation use it
+    build_cell_list(grid_c_, P_.x, P_.n);
+    compute_porosity(P_, grid_c_, soils_, fluids_, walls_, cp_);
+  }
+  extrapolate_wall_state(P_, grid_, fluids_, walls_, soils_, prm_);
   compute_artificial_stress(P_, soils_);
   compute_fluid_rates(P_, grid_, fluids_, prm_);
   compute_soil_rates(P_, grid_, soils_, walls_, prm_);
+  if (coupled()) {
+    cp_.dt = prm_.dt;
+    compute_interaction(P_, grid_, soils_, walls_, cp_);
+  }
   apply_soil_wall_friction(P_, grid_, walls_, prm_);
+}
+
+// Water placed in the soil (a water region overlapping a soil region) fills its pores: with the
+// porosity n of the initial skeleton, its superficial density is n rho_w(p) at its hydrostatic
+// pressure, its mass n rho_w(p) dp^D, so the volume it stands for stays dp^D. Water away from soil
+// has n = 1 and keeps its state bit for bit.
+template <int D>
+void Simulation<D>::fill_pores() {
+  if (!coupled() || P_.fluid_end() <= P_.fluid_begin()) return;
+  build_cell_list(grid_c_, P_.x, P_.n);
+  compute_porosity(P_, grid_c_, soils_, fluids_, walls_, cp_);
+  auto rho = P_.rho, m = P_.m, n = P_.porosity;
+  Kokkos::parallel_for(
+      "geosph::coupling::fill_pores", Kokkos::RangePolicy<>(P_.fluid_begin(), P_.fluid_end()), KOKKOS_LAMBDA(int i) {
+        rho(i) *= n(i);
+        m(i) *= n(i);
+      });
 }
 
 template <int D>
@@ -322,6 +407,7 @@ void Simulation<D>::initialise() {
   move_walls(P_, walls_, motions_, time_, time_, true);  // the walls' velocity and acceleration at t = 0
   build_cell_list(grid_, P_.x, P_.n);
   reorder_by_cell(P_, grid_);
+  fill_pores();
   update_fluid_pressure(P_, fluids_);
   evaluate_forces(time_);
   check_state();
@@ -496,6 +582,7 @@ void for_each_snapshot_field(Parts& P, Snap& s, F&& f) {
     f(P.X, s.reference);
     f(P.friction_load, s.friction_load);
   }
+  if (P.coupling_fields) f(P.porosity, s.porosity);
 }
 
 }  // namespace
@@ -527,12 +614,20 @@ void Simulation<D>::restore(const SnapshotData& s) {
   if (s.has_soil() != P_.soil_fields)
     throw InputError(std::string("the snapshot ") + (s.has_soil() ? "holds" : "lacks") +
                      " soil fields but the case " + (P_.soil_fields ? "has" : "has no") + " soil");
+  if (s.has_porosity() != P_.coupling_fields)
+    throw InputError(std::string("the snapshot ") + (s.has_porosity() ? "holds" : "lacks") +
+                     " the porosity but the case " + (P_.coupling_fields ? "couples" : "does not couple") +
+                     " soil and water");
   for_each_snapshot_field(P_, s, [n](const auto& view, const auto& vec) { from_host(vec, n, view); });
   time_ = s.time;
   step_ = s.step;
   // Wall state and the cell list for probes; the stored forces are kept.
   build_cell_list(grid_, P_.x, P_.n);
-  extrapolate_wall_state(P_, grid_, fluids_, walls_, prm_);
+  if (coupled()) {
+    build_cell_list(grid_c_, P_.x, P_.n);
+    compute_porosity(P_, grid_c_, soils_, fluids_, walls_, cp_, true);
+  }
+  extrapolate_wall_state(P_, grid_, fluids_, walls_, soils_, prm_);
   check_state();
 }
 

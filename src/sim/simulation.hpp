@@ -6,6 +6,7 @@
 
 #include "boundary/wall_motion.hpp"
 #include "case/case.hpp"
+#include "coupling/coupling_params.hpp"
 #include "core/materials.hpp"
 #include "core/particles.hpp"
 #include "diagnostics/step_scan.hpp"
@@ -56,6 +57,10 @@ class Simulation {
   const FluidTable& fluid_table() const { return fluids_; }
   const WallTable& wall_table() const { return walls_; }
   const SoilTable& soil_table() const { return soils_; }
+  // Soil-water coupling: whether it runs, its grid (support 2 h_n) and constants.
+  bool coupled() const { return case_.coupling.active; }
+  CellGrid<D>& coupling_grid() { return grid_c_; }
+  const CouplingParams<D>& coupling_params() const { return cp_; }
   // P-wave speed sqrt((K + 4G/3) / rho) of each soil.
   const std::vector<double>& soil_wave_speeds() const { return c_soil_; }
 
@@ -65,10 +70,13 @@ class Simulation {
   void evaluate_forces(double t);
   void check_state();  // scan soil and fluid; throw RunError on the first bad particle
   void set_initial_stress(const HostParticles& hp);  // geostatic sigma of the soil (host, once)
+  void fill_pores();  // fresh start: water in the soil takes rho~ = n rho_w(p) and m = rho~ dp^D
 
   Case case_;
   Particles<D> P_;
   CellGrid<D> grid_;
+  CellGrid<D> grid_c_;  // coupling passes (support 2 h_n); empty when not coupled
+  CouplingParams<D> cp_;
   FluidTable fluids_;
   WallTable walls_;
   SoilTable soils_;

@@ -43,9 +43,17 @@ expect_failure front_negative_thickness "key 'probes.runout.min_thickness' .*mus
   check $soil --set probes.runout.min_thickness=-0.005
 expect_failure front_thickness_vertical "key 'probes.runout.axis' .*runs along a horizontal axis" \
   check $soil --set probes.runout.axis=1
-expect_failure soil_with_water "column_collapse_2d.toml: \\[geometry.soil\\] is soil and \\[geometry.pond\\] is water: soil-water coupling is not implemented" \
+expect_failure soil_with_water_dry_soil "\\[materials.soil\\] .soil of \\[geometry.soil\\]. needs grain_density and porosity: the case couples soil with water" \
   check $soil --set materials.water.model=tait --set geometry.pond.type=box --set geometry.pond.kind=fluid \
   --set geometry.pond.material=water --set 'geometry.pond.min=[0.3, 0.0]' --set 'geometry.pond.max=[0.5, 0.05]'
+expect_failure coupling_unknown_model "coupling.model.*must be \"mixture\", \"seed003_eq8\" or \"none\"" \
+  check "cases/submerged_column_2d.toml" --set coupling.model=biot
+expect_failure coupling_without_soil "\\[coupling\\].*needs both soil and water regions" \
+  check "cases/dam_break_2d.toml" --set coupling.model=mixture
+expect_failure soil_density_and_grains "materials.sand.density.*give density .dry soil. or grain_density with porosity" \
+  check "cases/submerged_column_2d.toml" --set materials.sand.density=1500
+expect_failure permeability_without_darcy "gives a permeability, which only \\[coupling\\] drag = \"darcy\" uses" \
+  check "cases/submerged_column_2d.toml" --set materials.sand.permeability=1e-9
 mot=(--set motion.m.type=translation --set 'motion.m.direction=[1.0, 0.0]' --set motion.m.ramp=1)
 expect_failure motion_unknown_region "key 'motion.m.regions' names no region \\[geometry.nope\\]" \
   check $still "${mot[@]}" --set 'motion.m.regions=["nope"]' --set motion.m.velocity=1

@@ -3,7 +3,7 @@
 # 3D (periodic across the slab's depth), and in 2D with free-slip walls (whose normal comes from
 # the wall particles around each wall: a pass that read the walls' density while writing it gave
 # 1 and 2 threads different results); so does the soil column collapse (stress, plastic strain,
-# friction walls and the failure report included).
+# friction walls and the failure report included), and the coupled submerged column.
 # Usage: thread_determinism.sh GEOSPH SOURCE_DIR WORK_DIR
 set -eu
 geosph=$1 src=$2 work=$3
@@ -31,6 +31,14 @@ args=(run cases/column_collapse_2d.toml --set dp=width/25 --set time.end=0.2 --s
 "$geosph" "${args[@]}" --num-threads 2 --out "$work/soil-t2"
 for f in "$work/soil-t1"/particles_*.h5 "$work/soil-t1/probes.csv" "$work/soil-t1/profile.csv"; do
   cmp "$f" "$work/soil-t2/$(basename "$f")"
+  n=$((n + 1))
+done
+# soil and water coupled: the submerged column mid gravity ramp (porosity, drag and buoyancy)
+args=(run cases/submerged_column_2d.toml --set dp=soil_height/20 --set time.end=0.05 --set time.output_every=0.025 --quiet)
+"$geosph" "${args[@]}" --num-threads 1 --out "$work/coupled-t1"
+"$geosph" "${args[@]}" --num-threads 2 --out "$work/coupled-t2"
+for f in "$work/coupled-t1"/particles_*.h5 "$work/coupled-t1/probes.csv"; do
+  cmp "$f" "$work/coupled-t2/$(basename "$f")"
   n=$((n + 1))
 done
 echo "$n files bit-identical between 1 and 2 threads"

@@ -29,7 +29,8 @@ inline std::string snapshot_difference(const SnapshotData& a, const SnapshotData
                 {"plastic_strain", a.plastic_strain, b.plastic_strain},
                 {"plastic_strain_rate", a.plastic_strain_rate, b.plastic_strain_rate},
                 {"reference_position", a.reference, b.reference},
-                {"friction_load", a.friction_load, b.friction_load}};
+                {"friction_load", a.friction_load, b.friction_load},
+                {"porosity", a.porosity, b.porosity}};
   for (const auto& f : fields)
     if (f.x != f.y) return f.name;
   if (a.material != b.material) return "material";

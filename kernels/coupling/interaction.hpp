@@ -1,0 +1,31 @@
+// Soil-water interaction (seed 003 eqs 5-9), two gathers over the coupling grid after the fluid
+// and soil rates, each adding to the accelerations:
+//  1. carriers (soil particles): the force from the water,
+//       F_a = wet_a [beta_a V_a (u_a - v_a) - V_s,a grad p_a]
+//     with u_a and grad p_a interpolated from the water (u Shepard-normalised over water; grad p
+//     with the moment-matrix correction over water and fluid walls, whose extrapolated pressure
+//     closes the support at a floor); V_a = m_a / rho_a, V_s,a = m_a / rho_grain; zero when no
+//     water is near. seed003_eq8: the drag divided by n and the hydrostatic gradient rho_w g in
+//     place of grad p (no dynamic pressure gradient).
+//     Point-implicit drag where dt > tau / 2 (or always / never, [coupling] drag_integration),
+//     tau = 1 / (wet beta V_a (1 / m_a + 1 / M_w,a)), M_w,a = wet n rho_w V_a the water in the
+//     carrier's volume: the slip at the end of the step, (du_n + dt da) / (1 + dt / tau), from the
+//     start-of-step slip du_n and the other forces' relative acceleration da, sets the drag; its
+//     steady state is the explicit one (no dt in the Darcy flux).
+//  2. water: the exact opposite, spread with the weights the carrier interpolated with,
+//       f_i = -sum_a F_a V_i W_ia / sum_j V_j W_aj,
+//     so sum_i f_i = -sum_a F_a to rounding (momentum is conserved, implicit drag included).
+// Both passes store the force each particle received in coupling_force.
+#pragma once
+#include "core/materials.hpp"
+#include "core/particles.hpp"
+#include "coupling/coupling_params.hpp"
+#include "neighbour/cell_grid.hpp"
+
+namespace geosph {
+
+template <int D>
+void compute_interaction(const Particles<D>& P, const CellGrid<D>& grid, const SoilTable& soils,
+                         const WallTable& walls, const CouplingParams<D>& cp);
+
+}  // namespace geosph

@@ -1,0 +1,67 @@
+#include "coupling/porosity.hpp"
+
+#include "sph/tait_eos.hpp"
+
+namespace geosph {
+
+template <int D>
+struct Porosity {
+  Particles<D> P;
+  CellGrid<D> grid;
+  SoilTable soils;
+  FluidTable fluids;
+  WallTable walls;
+  CouplingParams<D> cp;
+  bool wet_only;
+
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    const Vec<D> x_i = load<D>(P.x, i);
+    const bool soil_i = i < P.soil_end();
+    if (wet_only && !soil_i) return;
+    Real solid = 0, water = 0, walls_in = 0;
+    if (soil_i) {  // the carrier itself
+      const Real W0 = cp.porosity_kernel.W(Real(0));
+      solid = W0 * P.m(i) / soils(P.mat(i)).grain_density;
+    }
+    grid.template for_each_neighbour<true>(x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
+      const int kind_j = P.kind(j);
+      const Real W = cp.porosity_kernel.W(r);
+      if (kind_j == int(Kind::Wall)) {
+        walls_in += W * P.m(j) / walls(P.mat(j)).rho_ref;
+        return;
+      }
+      if (kind_j == int(Kind::Soil)) {
+        solid += W * P.m(j) / soils(P.mat(j)).grain_density;
+      } else if (soil_i) {
+        water += W * P.m(j) / P.rho(j);
+      }
+    });
+    // the solid fraction of the part of the support outside walls (a wall is not pore space)
+    const Real open = math::max(Real(1) - walls_in, Real(0.25));
+    const Real n = math::min(math::max(Real(1) - solid / open, cp.min_porosity), Real(1));
+    if (soil_i) {
+      if (!wet_only) P.porosity(i) = n;
+      P.wet(i) = math::min(water / open, Real(1));
+    } else {
+      P.porosity(i) = n;
+      P.p(i) = tait_pressure(fluids(P.mat(i)), P.rho(i) / n);
+    }
+  }
+};
+
+template <int D>
+void compute_porosity(const Particles<D>& P, const CellGrid<D>& grid, const SoilTable& soils,
+                      const FluidTable& fluids, const WallTable& walls, const CouplingParams<D>& cp,
+                      bool wet_only) {
+  const int end = wet_only ? P.soil_end() : P.fluid_end();
+  if (end <= P.soil_begin()) return;
+  Kokkos::parallel_for("geosph::coupling::porosity", Kokkos::RangePolicy<>(P.soil_begin(), end),
+                       Porosity<D>{P, grid, soils, fluids, walls, cp, wet_only});
+}
+
+template void compute_porosity<2>(const Particles<2>&, const CellGrid<2>&, const SoilTable&, const FluidTable&,
+                                  const WallTable&, const CouplingParams<2>&, bool);
+template void compute_porosity<3>(const Particles<3>&, const CellGrid<3>&, const SoilTable&, const FluidTable&,
+                                  const WallTable&, const CouplingParams<3>&, bool);
+
+}  // namespace geosph

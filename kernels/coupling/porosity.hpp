@@ -1,0 +1,27 @@
+// Porosity pass of the soil-water mixture (seed 003 eq 3), over soil and water particles, a gather
+// over the coupling grid (support 2 h_n) with coincident particles included:
+//   n_i = clamp(1 - sum_a V_s,a W(x_i - x_a, h_n) / (1 - sum_w V_w W), n_min, 1),
+// V_s,a = m_a / rho_grain over carriers a (a carrier counts itself), V_w the geometric volume of
+// wall particles w: the solid fraction of the part of the support that is not wall, so a
+// saturated soil keeps its porosity down to a floor (without it n rose to 0.60 on the first row). Water then takes its pressure from the equation of state on its true
+// density rho~ / n (rho~ = n rho_w is what the continuity equation carries). At soil particles
+// it also gives `wet`, the water's fill of the same open support: sum_water V_j W / (1 - sum_w V_w W),
+// at most 1 (1 under water, beside a wall too; 0 dry). It depends on where the water is, not on
+// the soil's own arrangement: a fill measured against the carriers' kernel sum (clamped at 1) made
+// the buoyancy of a carrier in a locally dense patch smaller, which sank it further, and a
+// submerged column went unstable (README, saturated soil).
+// wet_only: only the soil's `wet` (a restart's wall extrapolation: porosity and pressure are state).
+#pragma once
+#include "core/materials.hpp"
+#include "core/particles.hpp"
+#include "coupling/coupling_params.hpp"
+#include "neighbour/cell_grid.hpp"
+
+namespace geosph {
+
+template <int D>
+void compute_porosity(const Particles<D>& P, const CellGrid<D>& grid, const SoilTable& soils,
+                      const FluidTable& fluids, const WallTable& walls, const CouplingParams<D>& cp,
+                      bool wet_only = false);
+
+}  // namespace geosph

@@ -1,0 +1,82 @@
+// Soil-water coupling kernels (coupling/): the drag laws' limits, and momentum bookkeeping of the
+// interaction passes on a saturated column (issue 13 test 6): the forces the carriers receive and
+// the forces spread to the water sum to zero to rounding, with explicit and with implicit drag.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "case/case.hpp"
+#include "coupling/drag_laws.hpp"
+#include "sim/simulation.hpp"
+
+namespace geosph {
+namespace {
+
+TEST(DragLaws, ViscousLimitsAgree) {
+  const DragInputs q{Real(0.4), Real(0), Real(1e-3), Real(1000), Real(1.5e-3), Real(0)};
+  const double kc = drag_coefficient(DragModel::KozenyCarman, q);
+  // Ergun's viscous term is Kozeny-Carman's with 150
+  EXPECT_DOUBLE_EQ(double(drag_ergun(q)), kc);
+  DragInputs qd = q;
+  qd.k = Real(0.4 * 0.4 * 0.4 * 1.5e-3 * 1.5e-3 / (150 * 0.36));  // Carman's k with 150
+  EXPECT_NEAR(double(drag_coefficient(DragModel::Darcy, qd)) / kc, 1, 1e-12);
+  // the Ergun / Wen-Yu blend at n = 0.4 is Ergun within 0.1 %
+  EXPECT_NEAR(double(drag_coefficient(DragModel::Ergun, q)) / kc, 1, 1e-3);
+  // Di Felice at Re -> 0: C_d -> (4.8)^2 / Re, chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2 / 2) -> 3.7
+  const double df = drag_coefficient(DragModel::DiFelice, q);
+  const double expect = 0.75 * 4.8 * 4.8 * 1e-3 / (1000 * 0.4 * 1.5e-3) * 1000 * 0.6 * 0.16 * std::pow(0.4, -3.7) / 1.5e-3;
+  EXPECT_NEAR(df / expect, 1, 1e-9);
+}
+
+TEST(DragLaws, InertialGrowth) {
+  // Ergun's inertial term: beta grows linearly with the slip by 1.75 (1 - n) rho / d
+  DragInputs q{Real(0.4), Real(1), Real(1e-3), Real(1000), Real(1.5e-3), Real(0)};
+  const double b1 = drag_ergun(q);
+  q.w = Real(2);
+  EXPECT_NEAR(double(drag_ergun(q)) - b1, 1.75 * 0.6 * 1000 / 1.5e-3, 1e-6 * b1);
+  // Wen-Yu above Re = 1000 has C_d = 0.44: beta proportional to w
+  q.n = Real(0.9);
+  q.w = Real(10);
+  const double w1 = drag_wen_yu(q);
+  q.w = Real(20);
+  EXPECT_NEAR(double(drag_wen_yu(q)) / w1, 2, 1e-12);
+}
+
+void check_momentum(const std::string& integration) {
+  Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/submerged_column_2d.toml",
+                     {"dp=soil_height/20", "coupling.drag_integration=" + integration, "initial_stress.method=geostatic",
+                      "geometry.water.hydrostatic=true"});
+  Simulation<2> sim(c);
+  Particles<2>& P = sim.particle_views();
+  // a shear flow of the water through the soil, so the drag is far from zero
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.v);
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.x);
+  for (int i = P.fluid_begin(); i < P.fluid_end(); ++i) {
+    v(i, 0) = Real(0.05 * std::sin(20 * x(i, 1)));
+    v(i, 1) = Real(0.02 * std::cos(30 * x(i, 0)));
+  }
+  Kokkos::deep_copy(P.v, v);
+  sim.initialise();
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) sim.advance(sim.next_dt());
+    auto F = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.coupling_force);
+    double sum[2] = {0, 0}, mag = 0, soil_mag = 0;
+    for (int i = P.soil_begin(); i < P.fluid_end(); ++i)
+      for (int a = 0; a < 2; ++a) {
+        sum[a] += F(i, a);
+        mag += std::fabs(F(i, a));
+        if (i < P.soil_end()) soil_mag += std::fabs(F(i, a));
+      }
+    std::printf("%s, %s: |sum F| = %.3g, %.3g of sum |F| = %.4g N\n", integration.c_str(),
+                pass ? "after a step" : "at start", std::hypot(sum[0], sum[1]), std::hypot(sum[0], sum[1]) / mag, mag);
+    EXPECT_GT(soil_mag, 0);
+    EXPECT_LT(std::hypot(sum[0], sum[1]), 1e-12 * mag);
+  }
+}
+
+TEST(CouplingMomentum, ExplicitDragSumsToZero) { check_momentum("explicit"); }
+TEST(CouplingMomentum, ImplicitDragSumsToZero) { check_momentum("implicit"); }
+
+}  // namespace
+}  // namespace geosph
