@@ -61,9 +61,11 @@ TEST(Restart, MovingWallContinuationIsBitIdentical) {
 }
 
 TEST(Restart, CoupledContinuationIsBitIdentical) {
-  // The submerged column at H/20 to 0.06 s, mid gravity ramp (water and soil still moving against
-  // each other, drag and buoyancy at work): the restart starts at 0.04 s with the porosity read back.
-  expect_restart_bit_identical("submerged_column_2d.toml", {"dp=soil_height/20", "time.end=0.06", "time.output_every=0.02"},
+  // The submerged column at H/20 to 0.06 s, cohesionless (c = 0: the top yields), mid gravity ramp
+  // (water and soil still moving against each other, drag and buoyancy at work): the restart starts
+  // at 0.04 s with the porosity read back.
+  expect_restart_bit_identical("submerged_column_2d.toml",
+                               {"dp=soil_height/20", "materials.sand.c=0", "time.end=0.06", "time.output_every=0.02"},
                                "coupled", 2);
 }
 

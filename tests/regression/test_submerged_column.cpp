@@ -1,4 +1,4 @@
-// Submerged soil column at rest (cases/submerged_column_2d.toml, issue 13 test 3): seed 000's beads
+// Submerged soil column at rest (cases/submerged_column_2d.toml, issue 13 test 3), H/dp = 80: seed 000's beads
 // under 0.1 m of water, loaded from zero stress by the gravity ramp, compared at t = 0.3 s with
 // effective-stress theory away from the top and the walls (depths 0.15-0.34 m of the 0.4 m soil,
 // columns 0.2-0.8 of the width, row averages):
@@ -25,9 +25,9 @@ namespace geosph {
 namespace {
 
 TEST(SubmergedColumn, EffectiveStressAndPorePressure) {
-  const char* dp_env = std::getenv("GEOSPH_SUBMERGED_DP");  // e.g. soil_height/80 for the study
+  const char* dp_env = std::getenv("GEOSPH_SUBMERGED_DP");  // e.g. soil_height/40 (3.2 % at the deepest row)
   const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/submerged_column_2d.toml",
-                           {std::string("dp=") + (dp_env ? dp_env : "soil_height/40")});
+                           {std::string("dp=") + (dp_env ? dp_env : "soil_height/80")});
   RunOptions opt;
   opt.out_dir = std::string(GEOSPH_TEST_OUTPUT) + "/submerged_column";
   opt.quiet = true;

@@ -45,8 +45,7 @@ TEST(DragLaws, InertialGrowth) {
 
 void check_momentum(const std::string& integration) {
   Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/submerged_column_2d.toml",
-                     {"dp=soil_height/20", "coupling.drag_integration=" + integration, "initial_stress.method=geostatic",
-                      "geometry.water.hydrostatic=true"});
+                     {"dp=soil_height/20", "coupling.drag_integration=" + integration});
   Simulation<2> sim(c);
   Particles<2>& P = sim.particle_views();
   // a shear flow of the water through the soil, so the drag is far from zero
