@@ -180,7 +180,8 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
   const long step_start = sim.step();
   const auto t0 = Clock::now();
   double io_seconds = 0, last_report = 0;
-  g_stop_signal = 0;
+  // g_stop_signal is not reset here: a signal that came while this run set up (after a sweep's
+  // previous run, before this loop) must stop it too (cli_sweep lost one that way).
 
   while (sim.time() < c.t_end - 1e-12 && !g_stop_signal) {
     const double dt = sim.next_dt();
@@ -326,6 +327,7 @@ std::string backend_name() { return Kokkos::DefaultExecutionSpace::name(); }
 int backend_threads() { return Kokkos::DefaultExecutionSpace().concurrency(); }
 
 void install_stop_handlers() {
+  g_stop_signal = 0;
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
 }
