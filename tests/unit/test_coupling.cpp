@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "case/case.hpp"
@@ -13,6 +14,9 @@
 namespace geosph {
 namespace {
 
+// rounding of the build's precision (double: 2.2e-13, float: 1.2e-4)
+const double tol = 1e3 * double(std::numeric_limits<Real>::epsilon());
+
 TEST(DragLaws, ViscousLimitsAgree) {
   const DragInputs q{Real(0.4), Real(0), Real(1e-3), Real(1000), Real(1.5e-3), Real(0)};
   const double kc = drag_coefficient(DragModel::KozenyCarman, q);
@@ -20,13 +24,13 @@ TEST(DragLaws, ViscousLimitsAgree) {
   EXPECT_DOUBLE_EQ(double(drag_ergun(q)), kc);
   DragInputs qd = q;
   qd.k = Real(0.4 * 0.4 * 0.4 * 1.5e-3 * 1.5e-3 / (150 * 0.36));  // Carman's k with 150
-  EXPECT_NEAR(double(drag_coefficient(DragModel::Darcy, qd)) / kc, 1, 1e-12);
+  EXPECT_NEAR(double(drag_coefficient(DragModel::Darcy, qd)) / kc, 1, tol);
   // the Ergun / Wen-Yu blend at n = 0.4 is Ergun within 0.1 %
   EXPECT_NEAR(double(drag_coefficient(DragModel::Ergun, q)) / kc, 1, 1e-3);
   // Di Felice at Re -> 0: C_d -> (4.8)^2 / Re, chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2 / 2) -> 3.7
   const double df = drag_coefficient(DragModel::DiFelice, q);
   const double expect = 0.75 * 4.8 * 4.8 * 1e-3 / (1000 * 0.4 * 1.5e-3) * 1000 * 0.6 * 0.16 * std::pow(0.4, -3.7) / 1.5e-3;
-  EXPECT_NEAR(df / expect, 1, 1e-9);
+  EXPECT_NEAR(df / expect, 1, tol);
 }
 
 TEST(DragLaws, InertialGrowth) {
@@ -34,13 +38,13 @@ TEST(DragLaws, InertialGrowth) {
   DragInputs q{Real(0.4), Real(1), Real(1e-3), Real(1000), Real(1.5e-3), Real(0)};
   const double b1 = drag_ergun(q);
   q.w = Real(2);
-  EXPECT_NEAR(double(drag_ergun(q)) - b1, 1.75 * 0.6 * 1000 / 1.5e-3, 1e-6 * b1);
+  EXPECT_NEAR(double(drag_ergun(q)) - b1, 1.75 * 0.6 * 1000 / 1.5e-3, tol * b1);
   // Wen-Yu above Re = 1000 has C_d = 0.44: beta proportional to w
   q.n = Real(0.9);
   q.w = Real(10);
   const double w1 = drag_wen_yu(q);
   q.w = Real(20);
-  EXPECT_NEAR(double(drag_wen_yu(q)) / w1, 2, 1e-12);
+  EXPECT_NEAR(double(drag_wen_yu(q)) / w1, 2, tol);
 }
 
 void check_momentum(const std::string& integration) {
@@ -70,7 +74,7 @@ void check_momentum(const std::string& integration) {
     std::printf("%s, %s: |sum F| = %.3g, %.3g of sum |F| = %.4g N\n", integration.c_str(),
                 pass ? "after a step" : "at start", std::hypot(sum[0], sum[1]), std::hypot(sum[0], sum[1]) / mag, mag);
     EXPECT_GT(soil_mag, 0);
-    EXPECT_LT(std::hypot(sum[0], sum[1]), 1e-12 * mag);
+    EXPECT_LT(std::hypot(sum[0], sum[1]), tol * mag);
   }
 }
 
