@@ -54,6 +54,7 @@ struct Particles {
   ScalarView wet;           // soil: fraction of the carrier's support filled with water, [0, 1]
   VectorView<D> coupling_force;  // soil and water: the interaction force (N) of the last evaluation
   ScalarView water_weight;  // soil: sum over water of V_j W, the normalisation of its spread
+  VectorView<D> grad_p;     // water: the pressure gradient its momentum equation used, last evaluation
   int n = 0;          // particles in use
   int n_wall = 0;     // walls are [0, n_wall), soil [n_wall, n_wall + n_soil), fluid after
   int n_soil = 0;
@@ -101,6 +102,7 @@ struct Particles {
       f("geosph::wet", wet);
       f("geosph::coupling_force", coupling_force);
       f("geosph::water_weight", water_weight);
+      f("geosph::grad_p", grad_p);
     }
   }
 

@@ -19,6 +19,7 @@ struct CouplingParams {
   InteractionModel model = InteractionModel::Mixture;
   DragModel drag = DragModel::Ergun;
   DragStepping stepping = DragStepping::Auto;
+  bool corrected_gradient = false;  // grad p at carriers: kernel-corrected, else the water's operator
   Real min_porosity = Real(0.2);
   Real mu = Real(1e-3);        // pore water's dynamic viscosity
   Real rho_w = Real(1000);     // pore water's reference density

@@ -17,7 +17,7 @@ struct CarrierInteraction {
     const SoilMaterial s = soils(P.mat(a));
     Real S = 0, SW = 0, SP = 0;
     Vec<D> U = Vec<D>::zero(), U0 = Vec<D>::zero(), A = Vec<D>::zero();
-    Vec<D> Gp = Vec<D>::zero(), Gv = Vec<D>::zero();
+    Vec<D> Gp = Vec<D>::zero(), Gv = Vec<D>::zero(), Gw = Vec<D>::zero();
     Real M[D][D] = {};
     grid.template for_each_neighbour<true>(x_a, a, [&](int j, const Vec<D>& r_aj, Real r) GEOSPH_INLINE_LAMBDA {
       const int kind_j = P.kind(j);
@@ -31,7 +31,10 @@ struct CarrierInteraction {
         U += VW * load<D>(P.v, j);
         U0 += VW * load<D>(P.v0, j);
         A += VW * load<D>(P.a, j);
+        Gw += VW * load<D>(P.grad_p, j);
+        if (!cp.corrected_gradient) return;
       } else {
+        if (!cp.corrected_gradient) return;
         const WallMaterial wm = walls(P.mat(j));
         if (wm.fluid < 0) return;
         V = P.m(j) / wm.rho_ref;
@@ -55,6 +58,8 @@ struct CarrierInteraction {
     Vec<D> gradp;
     if (cp.model == InteractionModel::Seed003Eq8) {
       gradp = cp.rho_w * cp.gravity;
+    } else if (!cp.corrected_gradient) {
+      gradp = (Real(1) / S) * Gw;
     } else {
       const Vec<D> G = Gp - (SP / SW) * Gv;
       Real Minv[D][D];

@@ -2,11 +2,16 @@
 // and soil rates, each adding to the accelerations:
 //  1. carriers (soil particles): the force from the water,
 //       F_a = wet_a [beta_a V_a (u_a - v_a) - V_s,a grad p_a]
-//     with u_a and grad p_a interpolated from the water (u Shepard-normalised over water; grad p
-//     with the moment-matrix correction over water and fluid walls, whose extrapolated pressure
-//     closes the support at a floor); V_a = m_a / rho_a, V_s,a = m_a / rho_grain; zero when no
-//     water is near. seed003_eq8: the drag divided by n and the hydrostatic gradient rho_w g in
-//     place of grad p (no dynamic pressure gradient).
+//     with u_a and grad p_a Shepard-interpolated from the water; V_a = m_a / rho_a,
+//     V_s,a = m_a / rho_grain; zero when no water is near. grad p_a is by default the gradient the
+//     water's own momentum equation used (grad_p, stored by the fluid pass): the water settles to
+//     where that operator balances its weight, so the solids must see the same one. The
+//     moment-corrected gradient of the water's pressures ([coupling] pressure_gradient =
+//     "corrected", kept for ablation; it also takes fluid walls' extrapolated pressure) differs
+//     from it by the operator's arrangement error, which the pore water's balance amplifies by
+//     (1 - n) / n into a spurious seepage force (docs/validation/saturated_soil.md: a submerged
+//     collapse then ran 11 % past the dry one and kept creeping). seed003_eq8: the drag divided
+//     by n and the hydrostatic gradient rho_w g in place of grad p (no dynamic pressure gradient).
 //     Point-implicit drag where dt > tau / 2 (or always / never, [coupling] drag_integration),
 //     tau = 1 / (wet beta V_a (1 / m_a + 1 / M_w,a)), M_w,a = wet n rho_w V_a the water in the
 //     carrier's volume: the slip at the end of the step, (du_n + dt da) / (1 + dt / tau), from the

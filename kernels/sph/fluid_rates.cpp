@@ -11,7 +11,8 @@ namespace geosph {
 // which the continuity equation carries and the pressure term divides by (-grad p / rho~, eq 4);
 // the density diffusion acts on the true density rho~ / n, so it does not smear the porosity
 // step at a soil surface. Soil particles are not water: the fluid skips them (coupling/ passes
-// the forces between the phases), and sieve walls, which stop soil only.
+// the forces between the phases), and sieve walls, which stop soil only. The pressure gradient the
+// water felt is kept (grad_p): the carriers interpolate it, so both phases see one gradient.
 template <int D, bool Porous>
 struct FluidRates {
   Particles<D> P;
@@ -31,6 +32,7 @@ struct FluidRates {
     Real drho = 0;
     Vec<D> acc = prm.gravity;
     const Real n_i = Porous ? P.porosity(i) : Real(1);
+    Vec<D> pacc = Vec<D>::zero();
     grid.for_each_neighbour(x_i, i, [&](int j, const Vec<D>& r_ij, Real r) GEOSPH_INLINE_LAMBDA {
       const int kind_j = P.kind(j);
       if (kind_j == int(Kind::Soil)) return;
@@ -54,13 +56,16 @@ struct FluidRates {
             drho += density_diffusion_term(diff, prm.gravity, rho_i, rho_j, m_j * inv_rho_j, r_ij, F);
         }
       }
-      acc += pressure_acceleration(m_j, p_i, P.p(j), inv_rho_i * inv_rho_j, gradW);
+      const Vec<D> ap = pressure_acceleration(m_j, p_i, P.p(j), inv_rho_i * inv_rho_j, gradW);
+      acc += ap;
+      if (Porous) pacc += ap;
       const Vec<D> v_ij = v_i - (wall ? load<D>(P.vg, j) : v_j);
       acc += viscous_acceleration(prm, m_j, Real(0.5) * (f_i.c0 + c_j), Real(0.5) * (rho_i + rho_j),
                                   v_ij, r_ij, r, gradW);
     });
     P.drho(i) = drho;
     store<D>(P.a, i, acc);
+    if (Porous) store<D>(P.grad_p, i, -rho_i * pacc);
   }
 };
 

@@ -441,6 +441,10 @@ void read_coupling(Section& root, Case& c) {
   else if (integ == "explicit") c.coupling.integration = DragIntegration::Explicit;
   else if (integ == "implicit") c.coupling.integration = DragIntegration::Implicit;
   else k.fail("drag_integration", "must be \"auto\", \"explicit\" or \"implicit\"");
+  const std::string grad = k.text("pressure_gradient", "water_operator");
+  if (grad == "water_operator") c.coupling.pressure_gradient = PressureGradient::WaterOperator;
+  else if (grad == "corrected") c.coupling.pressure_gradient = PressureGradient::Corrected;
+  else k.fail("pressure_gradient", "must be \"water_operator\" or \"corrected\", not '" + grad + "'");
   c.coupling.h_ratio = k.number("h_ratio", 1.5);
   if (!(c.coupling.h_ratio >= 1 && c.coupling.h_ratio <= 2))
     k.fail("h_ratio", "the porosity kernel's h over the SPH h must lie in [1, 2]");

@@ -107,6 +107,7 @@ enum class InitialStress { None, Geostatic, GravityRamp };
 enum class CouplingModel { Mixture, Seed003Eq8, None };
 enum class DragLaw { Darcy, KozenyCarman, Ergun, DiFelice };
 enum class DragIntegration { Auto, Explicit, Implicit };
+enum class PressureGradient { WaterOperator, Corrected };
 
 struct CouplingSpec {
   bool mixed = false;   // the case has soil and water regions
@@ -114,6 +115,7 @@ struct CouplingSpec {
   CouplingModel model = CouplingModel::Mixture;
   DragLaw drag = DragLaw::Ergun;
   DragIntegration integration = DragIntegration::Auto;
+  PressureGradient pressure_gradient = PressureGradient::WaterOperator;  // grad p at carriers
   double h_ratio = 1.5;       // porosity smoothing length over the SPH h (the interaction passes use h)
   double min_porosity = 0.2;  // the smoothed porosity is clamped to [min_porosity, 1]
   int water = 0;              // index of the fluid that fills the pores

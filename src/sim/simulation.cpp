@@ -246,6 +246,7 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
     cp_.stepping = c.coupling.integration == DragIntegration::Explicit   ? DragStepping::Explicit
                    : c.coupling.integration == DragIntegration::Implicit ? DragStepping::Implicit
                                                                          : DragStepping::Auto;
+    cp_.corrected_gradient = c.coupling.pressure_gradient == PressureGradient::Corrected;
     cp_.min_porosity = Real(c.coupling.min_porosity);
     cp_.mu = Real(c.fluids[c.coupling.water].viscosity);
     cp_.rho_w = Real(c.fluids[c.coupling.water].density);
