@@ -1,12 +1,13 @@
 // Soil-water coupling (kernels/coupling/): the porosity pass, the interaction passes (carriers,
-// then the water's opposite), the whole coupled step, on cases/submerged_column_2d.toml (every
-// soil particle under water, every pass doing its full work) 200 steps into its gravity ramp; and
-// the landslide-wave case 1 step at its two spacings, multi-rate and single-rate.
+// then the water's opposite), the whole coupled step, on cases/submerged_column_2d.toml and its 3D
+// slab (every soil particle under water, every pass doing its full work) 200 steps into its
+// gravity ramp; and the landslide-wave case 1 step at its two spacings, multi-rate and single-rate.
 // Rates: items_per_second = particles/s (a pass over every particle of its kind) or
 // particle-steps/s (a step: outer steps x all particles; multi-rate's soil sub-steps included).
 #include <Kokkos_Core.hpp>
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "bench_common.hpp"
@@ -15,9 +16,12 @@
 
 namespace geosph::bench {
 
-// dp = soil_height / n gives about 1.125 n^2 soil + water particles (+ walls).
+// dp = soil_height / n gives about 1.125 n^2 soil + water particles (+ walls) in 2D; in 3D (the
+// slab periodic over 0.16 m, which must hold 11.25 dp: n >= 29) about 18 n^2 particles in all.
 template <int D>
 std::unique_ptr<Simulation<D>> submerged_column(int target_particles) {
+  if (D == 3)
+    return started<D>("submerged_column_3d.toml", "soil_height", std::max(29.0, std::sqrt(target_particles / 18.0)));
   return started<D>("submerged_column_2d.toml", "soil_height", std::sqrt(target_particles / 1.125));
 }
 
@@ -85,6 +89,9 @@ void BM_LandslideStep(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_Porosity, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_Interaction, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_CoupledFullStep, 2) GEOSPH_SIZES_2D;
+BENCHMARK_TEMPLATE(BM_Porosity, 3)->Arg(16000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_Interaction, 3)->Arg(16000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_TEMPLATE(BM_CoupledFullStep, 3)->Arg(16000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LandslideStep)->Args({4000, 1})->Args({4000, 0})->Args({2000, 1})->Args({2000, 0})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 

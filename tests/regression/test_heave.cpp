@@ -6,11 +6,12 @@
 //      0.02 dp while q < 0.8 q_c;
 //   2. it lifts (the lower half's mean uplift rate first exceeds 5 % of q_c; the surface rows
 //      loosen earlier, so they are not used) when the gradient across it, from the piezometers
-//      under the sieve and in the water above, is i_c = gamma' / gamma_w = 0.90 within 5 %.
-// Printed, not asserted (they miss the 3 %, docs/validation/saturated_soil.md): K from
-// q / i with i the interior pressure gradient (water in the middle half of the layer, fitted per
-// snapshot) over 0.3 <= q / q_c <= 0.6, and sigma'_v at mid-depth against -(gamma' - i gamma_w) z
-// there.
+//      under the sieve and in the water above, is i_c = gamma' / gamma_w = 0.90 within 5 %;
+//   3. before heave (0.3 <= q / q_c <= 0.6) sigma'_v at mid-depth is -(gamma' - i gamma_w) z
+//      within 3 %, i the interior pressure gradient (water in the middle half of the layer,
+//      fitted per snapshot).
+// Printed, not asserted (it misses the 3 %, docs/validation/saturated_soil.md): K from
+// q / i over the same window.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -138,12 +139,13 @@ TEST(Heave, DarcyBeforeHeaveAndLiftAtTheCriticalGradient) {
   for (const auto& row : r.probes)
     if (std::fabs(row[0] - t_lift) < best) best = std::fabs(row[0] - t_lift), i_lift = i_global(row);
   std::printf("heave: lower half's largest uplift below 0.8 q_c %.2e m (%.3f dp); lifts at t = %.3f s, q / q_c = %.3f, "
-              "i = %.4f vs i_c %.4f (%+.2f %%); not gated: K from q / i_interior %.5f m/s (%+.2f %%), sigma'_v at "
-              "mid-depth %.1f Pa vs %.1f (%+.2f %%), over 0.3-0.6 q_c\n",
-              still, still / c.dp, t_lift, q_at(t_lift) / q_c, i_lift, i_c, 100 * (i_lift / i_c - 1), K_run,
-              100 * (K_run / K - 1), sv_run / n_sv, sv_th / n_sv, 100 * (sv_run / sv_th - 1));
+              "i = %.4f vs i_c %.4f (%+.2f %%); sigma'_v at mid-depth %.1f Pa vs %.1f "
+              "(%+.2f %%) and, not gated, K from q / i_interior %.5f m/s (%+.2f %%), over 0.3-0.6 q_c\n",
+              still, still / c.dp, t_lift, q_at(t_lift) / q_c, i_lift, i_c, 100 * (i_lift / i_c - 1),
+              sv_run / n_sv, sv_th / n_sv, 100 * (sv_run / sv_th - 1), K_run, 100 * (K_run / K - 1));
   EXPECT_LT(still, 0.02 * c.dp) << "the layer moved below the critical gradient";
   EXPECT_NEAR(i_lift, i_c, 0.05 * i_c) << "the gradient at which the layer lifts";
+  EXPECT_NEAR(sv_run / sv_th, 1.0, 0.03) << "sigma'_v under upward seepage";
 }
 
 }  // namespace
