@@ -48,6 +48,8 @@ expect_failure soil_with_water_dry_soil "\\[materials.soil\\] .soil of \\[geomet
   --set geometry.pond.material=water --set 'geometry.pond.min=[0.3, 0.0]' --set 'geometry.pond.max=[0.5, 0.05]'
 expect_failure coupling_unknown_model "coupling.model.*must be \"mixture\", \"seed003_eq8\" or \"none\"" \
   check "cases/submerged_column_2d.toml" --set coupling.model=biot
+expect_failure coupling_unknown_gradient "coupling.pressure_gradient.*must be \"water_operator\" or \"corrected\"" \
+  check "cases/submerged_column_2d.toml" --set coupling.pressure_gradient=moment
 expect_failure coupling_without_soil "\\[coupling\\].*needs both soil and water regions" \
   check "cases/dam_break_2d.toml" --set coupling.model=mixture
 expect_failure soil_density_and_grains "materials.sand.density.*give density .dry soil. or grain_density with porosity" \
