@@ -49,7 +49,33 @@ StepScan scan_particles(const Particles<D>& P, const CellGrid<D>& grid, bool mov
   return s;
 }
 
+template <int D>
+int flag_escaped(const Particles<D>& P, const CellGrid<D>& grid, const IntView& flag) {
+  auto x = P.x, v = P.v, a = P.a;
+  auto rho = P.rho;
+  const CellGrid<D> g = grid;
+  const int first = P.soil_begin();
+  int count = 0;
+  Kokkos::parallel_reduce(
+      "geosph::diagnostics::flag_escaped", Kokkos::RangePolicy<>(0, P.n),
+      KOKKOS_LAMBDA(int i, int& c) {
+        bool finite = math::isfinite(rho(i)) && rho(i) > Real(0);
+        bool outside = false;
+        for (int d = 0; d < D; ++d) {
+          finite = finite && math::isfinite(x(i, d)) && math::isfinite(v(i, d)) && math::isfinite(a(i, d));
+          if (!g.periodic[d]) outside = outside || x(i, d) < g.lo[d] || x(i, d) > g.lo[d] + g.length[d];
+        }
+        const int f = (i >= first && finite && outside) ? 1 : 0;
+        flag(i) = f;
+        c += f;
+      },
+      count);
+  return count;
+}
+
 template StepScan scan_particles<2>(const Particles<2>&, const CellGrid<2>&, bool);
 template StepScan scan_particles<3>(const Particles<3>&, const CellGrid<3>&, bool);
+template int flag_escaped<2>(const Particles<2>&, const CellGrid<2>&, const IntView&);
+template int flag_escaped<3>(const Particles<3>&, const CellGrid<3>&, const IntView&);
 
 }  // namespace geosph

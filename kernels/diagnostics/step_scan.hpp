@@ -16,4 +16,9 @@ struct StepScan {
 template <int D>
 StepScan scan_particles(const Particles<D>& P, const CellGrid<D>& grid, bool moving_walls);
 
+// Sets flag(i) = 1 for every soil and fluid particle whose state is finite (positive density) but
+// which has left the domain on a closed axis, 0 for the rest of [0, n); returns how many.
+template <int D>
+int flag_escaped(const Particles<D>& P, const CellGrid<D>& grid, const IntView& flag);
+
 }  // namespace geosph

@@ -52,7 +52,38 @@ void reorder_by_cell(Particles<D>& P, CellGrid<D>& grid) {
   P.for_each_field([&](const char*, auto& view) { detail::permute(view, order, n); });
 }
 
+template <int D>
+int remove_particles(Particles<D>& P, const IntView& flag) {
+  const int n = P.n, soil_end = P.soil_end();
+  if (n == 0) return 0;
+  // stable compaction: kept particles first in their order, the removed after them
+  IntView kept_before("geosph::remove::kept_before", n), order("geosph::remove::order", n);
+  int kept = 0;
+  Kokkos::parallel_scan(
+      "geosph::neighbour::remove_scan", Kokkos::RangePolicy<>(0, n),
+      KOKKOS_LAMBDA(int i, int& running, bool final) {
+        if (final) kept_before(i) = running;
+        running += flag(i) ? 0 : 1;
+      },
+      kept);
+  int soil_removed = 0;
+  Kokkos::parallel_reduce(
+      "geosph::neighbour::remove_soil_count", Kokkos::RangePolicy<>(P.soil_begin(), soil_end),
+      KOKKOS_LAMBDA(int i, int& c) { c += flag(i) ? 1 : 0; }, soil_removed);
+  Kokkos::parallel_for(
+      "geosph::neighbour::remove_order", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int i) {
+        const int k = kept_before(i);
+        order(flag(i) ? kept + (i - k) : k) = i;
+      });
+  P.for_each_field([&](const char*, auto& view) { detail::permute(view, order, n); });
+  P.n = kept;
+  P.n_soil -= soil_removed;
+  return soil_removed;
+}
+
 template void reorder_by_cell<2>(Particles<2>&, CellGrid<2>&);
 template void reorder_by_cell<3>(Particles<3>&, CellGrid<3>&);
+template int remove_particles<2>(Particles<2>&, const IntView&);
+template int remove_particles<3>(Particles<3>&, const IntView&);
 
 }  // namespace geosph

@@ -10,4 +10,11 @@ namespace geosph {
 template <int D>
 void reorder_by_cell(Particles<D>& P, CellGrid<D>& grid);
 
+// Removes the flagged particles (flag(i) != 0; soil and fluid only, never walls) from [0, n),
+// keeping the others in their order, so the [wall | soil | fluid] ranges hold; n and n_soil shrink,
+// the capacity stays. Returns the removed soil count (the fluid count is the rest). Rebuild the
+// cell lists afterwards.
+template <int D>
+int remove_particles(Particles<D>& P, const IntView& flag);
+
 }  // namespace geosph

@@ -551,6 +551,13 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
     for (int a = 0; a < dim; ++a)
       if (!(c.domain_max[a] > c.domain_min[a])) d.fail("max", "must exceed min on every axis");
     c.periodic = d.booleans("periodic", dim, std::vector<bool>(dim, false));
+    const std::string escaped = d.text("escaped", "remove");
+    if (escaped == "remove") c.remove_escaped = true;
+    else if (escaped == "stop") c.remove_escaped = false;
+    else d.fail("escaped", "must be \"remove\" or \"stop\"");
+    c.max_escaped_fraction = d.number("max_escaped_fraction", c.max_escaped_fraction);
+    if (!(c.max_escaped_fraction >= 0 && c.max_escaped_fraction <= 1))
+      d.fail("max_escaped_fraction", "must be in [0, 1]");
     d.finish();
   }
   read_materials(root, c);

@@ -141,6 +141,10 @@ struct Case {
   // [domain]
   std::vector<double> domain_min, domain_max;
   std::vector<bool> periodic;
+  // a soil or fluid particle leaving a closed axis is removed (reported, counted) or stops the run;
+  // more than this fraction of the soil and fluid particles removed stops it too
+  bool remove_escaped = true;
+  double max_escaped_fraction = 0.001;
   // [materials.*], [geometry.*], [probes.*]
   std::vector<FluidSpec> fluids;
   std::vector<SoilSpec> soils;

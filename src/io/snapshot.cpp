@@ -80,6 +80,8 @@ void write_snapshot(const std::string& path, const SnapshotData& s) {
     write_attribute(file, "step", static_cast<long long>(s.step), H5T_NATIVE_LLONG);
     write_attribute(file, "snapshot", s.index, H5T_NATIVE_INT);
     write_attribute(file, "dimension", s.dimension, H5T_NATIVE_INT);
+    write_attribute(file, "escaped_soil", s.escaped_soil, H5T_NATIVE_INT);
+    write_attribute(file, "escaped_fluid", s.escaped_fluid, H5T_NATIVE_INT);
     const hid_t rt = real_type();
     write_dataset(file, "position", s.x, 3, rt);
     write_dataset(file, "velocity", s.v, 3, rt);
@@ -122,6 +124,8 @@ SnapshotData read_snapshot(const std::string& path) {
             read_attribute(file, "snapshot", s.index, H5T_NATIVE_INT) &&
             read_attribute(file, "dimension", s.dimension, H5T_NATIVE_INT);
   s.step = long(step);
+  read_attribute(file, "escaped_soil", s.escaped_soil, H5T_NATIVE_INT);  // optional: 0 when absent
+  read_attribute(file, "escaped_fluid", s.escaped_fluid, H5T_NATIVE_INT);
   std::size_t n = 0;
   if (ok && H5Lexists(file, "mass", H5P_DEFAULT) > 0) {
     hid_t ds = H5Dopen2(file, "mass", H5P_DEFAULT);

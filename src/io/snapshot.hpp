@@ -14,6 +14,7 @@ struct SnapshotData {
   double time = 0;
   long step = 0;
   int index = 0;                 // snapshot number
+  int escaped_soil = 0, escaped_fluid = 0;  // particles removed so far for leaving the domain
   std::vector<Real> x, v, a;     // 3 per particle
   std::vector<Real> m, rho, drho, p;
   std::vector<int> material, kind;

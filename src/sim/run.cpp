@@ -191,6 +191,18 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
       write_file_atomically((out / "probes.csv").string(), probes_csv(r));
       throw RunError(std::string(e.what()) + "\nLast good snapshot: " + r.last_snapshot);
     }
+    for (const EscapedParticle& e : sim.take_escaped()) {
+      if (opt.quiet) continue;
+      std::ostringstream l;
+      l << (tty ? "\r\033[K" : "") << "geosph: t = " << e.time << " s: a "
+        << (e.kind == Kind::Soil ? "soil" : "fluid") << " particle left the domain at x = (";
+      for (int a = 0; a < D; ++a) l << (a ? ", " : "") << e.x[a];
+      l << "), v = (";
+      for (int a = 0; a < D; ++a) l << (a ? ", " : "") << e.v[a];
+      l << "), rho = " << e.rho << ": removed (" << sim.escaped_soil() + sim.escaped_fluid()
+        << " so far; [domain] escaped = \"stop\" stops instead)\n";
+      std::cerr << l.str();
+    }
     if (sim.time() >= next_probe - 1e-12) {
       record_probes();
       while (next_probe <= sim.time() + 1e-12) next_probe += c.probe_every;
@@ -267,6 +279,7 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
     << "  \"particles\": " << sim.particles() << ",\n"
     << "  \"particles_by_kind\": {\"wall\": " << sim.walls() << ", \"soil\": " << sim.soil()
     << ", \"fluid\": " << sim.fluid() << "},\n"
+    << "  \"escaped\": {\"soil\": " << sim.escaped_soil() << ", \"fluid\": " << sim.escaped_fluid() << "},\n"
     << "  \"steps\": " << r.steps << ",\n"
     << "  \"time\": " << r.time << ",\n"
     << "  \"wall_seconds\": " << r.wall_seconds << ",\n"

@@ -163,6 +163,7 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
   P_.n = n;
   P_.n_wall = n_wall;
   P_.n_soil = n_soil;
+  moving_made_ = n - n_wall;
   auto x = Kokkos::create_mirror_view(P_.x);
   auto m = Kokkos::create_mirror_view(P_.m);
   auto rho = Kokkos::create_mirror_view(P_.rho);
@@ -495,9 +496,62 @@ int Simulation<D>::soil_substeps(double dt) const {
 }
 
 template <int D>
+std::vector<EscapedParticle> Simulation<D>::take_escaped() {
+  std::vector<EscapedParticle> out;
+  out.swap(escaped_log_);
+  return out;
+}
+
+template <int D>
+bool Simulation<D>::remove_escaped() {
+  IntView flag("geosph::escaped_flag", P_.n);  // rare event: allocated only when a particle is out
+  const int k = flag_escaped(P_, grid_, flag);
+  if (k == 0) return false;
+  auto fh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), flag);
+  auto xh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.x);
+  auto vh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.v);
+  auto rh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P_.rho);
+  EscapedParticle last;
+  for (int i = 0; i < P_.n; ++i) {
+    if (!fh(i)) continue;
+    EscapedParticle e;
+    e.time = time_;
+    e.kind = i < P_.soil_end() ? Kind::Soil : Kind::Fluid;
+    for (int a = 0; a < D; ++a) {
+      e.x[a] = xh(i, a);
+      e.v[a] = vh(i, a);
+    }
+    e.rho = rh(i);
+    escaped_log_.push_back(e);
+    last = e;
+  }
+  const int soil_removed = remove_particles(P_, flag);
+  escaped_soil_ += soil_removed;
+  escaped_fluid_ += k - soil_removed;
+  const int total = escaped_soil_ + escaped_fluid_;
+  if (total > case_.max_escaped_fraction * moving_made_) {
+    std::ostringstream s;
+    s << "step " << step_ << " (t = " << time_ << " s): " << total << " soil and fluid particles have left the domain ("
+      << escaped_soil_ << " soil, " << escaped_fluid_ << " fluid), more than [domain] max_escaped_fraction = "
+      << case_.max_escaped_fraction << " of the " << moving_made_ << " the case made; the last "
+      << (last.kind == Kind::Soil ? "soil" : "fluid") << " one at x = (";
+    for (int a = 0; a < D; ++a) s << (a ? ", " : "") << last.x[a];
+    s << "), v = (";
+    for (int a = 0; a < D; ++a) s << (a ? ", " : "") << last.v[a];
+    s << "), rho = " << last.rho << ". A leak through a wall, or a domain too small.";
+    throw RunError(s.str());
+  }
+  return true;
+}
+
+template <int D>
 void Simulation<D>::check_state() {
   scan_ = scan_particles(P_, grid_, motions_.extent(0) > 0);
   if (scan_.bad < 0) return;
+  if (case_.remove_escaped && scan_.bad >= P_.soil_begin() && remove_escaped()) {
+    scan_ = scan_particles(P_, grid_, motions_.extent(0) > 0);  // speeds without the removed
+    if (scan_.bad < 0) return;
+  }
   const int i = scan_.bad;
   auto xi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(P_.x, i, Kokkos::ALL));
   auto vi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(P_.v, i, Kokkos::ALL));
@@ -514,7 +568,7 @@ void Simulation<D>::check_state() {
   for (int a = 0; a < D; ++a) finite = finite && std::isfinite(double(xi(a))) && std::isfinite(double(vi(a)));
   finite = finite && double(ri()) > 0;
   s << (finite ? (i < P_.n_wall ? "A moving wall left the domain: enlarge [domain] to hold its path."
-                                : "It left the domain (a leak through a wall, or a domain too small).")
+                                : "It left the domain (a leak through a wall, or a domain too small; [domain] escaped = \"remove\" removes such particles).")
                : "Its state is not finite or its density not positive (an unstable time step: lower sph.cfl?).");
   throw RunError(s.str());
 }
@@ -647,6 +701,8 @@ SnapshotData Simulation<D>::capture(int index) const {
   s.time = time_;
   s.step = step_;
   s.index = index;
+  s.escaped_soil = escaped_soil_;
+  s.escaped_fluid = escaped_fluid_;
   const int n = P_.n;
   for_each_snapshot_field(P_, s, [n](const auto& view, auto& vec) { to_host(view, n, vec); });
   return s;
@@ -657,13 +713,24 @@ void Simulation<D>::restore(const SnapshotData& s) {
   if (s.dimension != D)
     throw InputError("snapshot is " + std::to_string(s.dimension) + "D but the case is " +
                      std::to_string(D) + "D");
-  if (int(s.size()) != P_.n)
-    throw InputError("snapshot holds " + std::to_string(s.size()) + " particles but the case makes " +
-                     std::to_string(P_.n) + " (same case, same dp?)");
-  const int n = P_.n;
-  int n_wall = 0;
-  for (int i = 0; i < n; ++i) n_wall += s.kind[i] == int(Kind::Wall);
+  const long escaped = long(s.escaped_soil) + s.escaped_fluid;
+  if (s.escaped_soil < 0 || s.escaped_fluid < 0 || long(s.size()) + escaped != P_.n)
+    throw InputError("snapshot holds " + std::to_string(s.size()) + " particles (and " + std::to_string(escaped) +
+                     " removed for leaving the domain) but the case makes " + std::to_string(P_.n) +
+                     " (same case, same dp?)");
+  const int n = int(s.size());
+  int n_wall = 0, n_soil = 0;
+  for (int i = 0; i < n; ++i) {
+    n_wall += s.kind[i] == int(Kind::Wall);
+    n_soil += s.kind[i] == int(Kind::Soil);
+  }
   if (n_wall != P_.n_wall) throw InputError("snapshot's wall particle count differs from the case's");
+  if (n_soil + s.escaped_soil != P_.n_soil)
+    throw InputError("snapshot's soil particle count differs from the case's");
+  P_.n = n;
+  P_.n_soil = n_soil;
+  escaped_soil_ = s.escaped_soil;
+  escaped_fluid_ = s.escaped_fluid;
   if (s.has_soil() != P_.soil_fields)
     throw InputError(std::string("the snapshot ") + (s.has_soil() ? "holds" : "lacks") +
                      " soil fields but the case " + (P_.soil_fields ? "has" : "has no") + " soil");

@@ -17,6 +17,14 @@
 
 namespace geosph {
 
+// A soil or fluid particle removed because it left the domain (Simulation::take_escaped).
+struct EscapedParticle {
+  double time = 0;
+  Kind kind = Kind::Fluid;
+  double x[3] = {0, 0, 0}, v[3] = {0, 0, 0};
+  double rho = 0;
+};
+
 template <int D>
 class Simulation {
  public:
@@ -46,6 +54,11 @@ class Simulation {
   int walls() const { return P_.n_wall; }
   int soil() const { return P_.n_soil; }
   int fluid() const { return P_.n - P_.n_wall - P_.n_soil; }
+  // Soil and fluid particles removed so far because they left the domain ([domain] escaped).
+  int escaped_soil() const { return escaped_soil_; }
+  int escaped_fluid() const { return escaped_fluid_; }
+  // The removals since the last call, for the caller to report.
+  std::vector<EscapedParticle> take_escaped();
   double smoothing_length() const { return prm_.kernel.h; }
   double sound_speed() const { return c_max_; }  // largest of the fluids' c0 and the soils' P-wave speed
   const StepScan& scan() const { return scan_; }
@@ -78,6 +91,7 @@ class Simulation {
   double stable_dt(double c, double visc) const;
   void build_coupling_grids();  // CFL, force and viscous limits for wave speed c
   void check_state();  // scan soil and fluid; throw RunError on the first bad particle
+  bool remove_escaped();  // remove the soil and fluid outside the domain; false if there were none
   void set_initial_stress(const HostParticles& hp);  // geostatic sigma of the soil (host, once)
   void fill_pores();  // fresh start: water in the soil takes rho~ = n rho_w(p) and m = rho~ dp^D
 
@@ -104,6 +118,9 @@ class Simulation {
   double visc_fluid_ = 0, visc_soil_ = 0;   // largest alpha c of each phase
   bool multi_rate_ = false;
   int last_substeps_ = 1;
+  int moving_made_ = 0;  // soil and fluid particles the case made (the escaped fraction's base)
+  int escaped_soil_ = 0, escaped_fluid_ = 0;
+  std::vector<EscapedParticle> escaped_log_;
   double time_ = 0;
   long step_ = 0;
   StepScan scan_;

@@ -13,6 +13,7 @@ inline std::string snapshot_difference(const SnapshotData& a, const SnapshotData
   if (a.step != b.step) return "step (" + std::to_string(a.step) + " vs " + std::to_string(b.step) + ")";
   if (a.time != b.time) return "time";
   if (a.size() != b.size()) return "particle count";
+  if (a.escaped_soil != b.escaped_soil || a.escaped_fluid != b.escaped_fluid) return "escaped counts";
   const struct {
     const char* name;
     const std::vector<Real>& x;
