@@ -6,8 +6,10 @@
 #pragma once
 #include <Kokkos_Core.hpp>
 
+#include <string>
 #include <type_traits>
 
+#include "core/field_io.hpp"
 #include "core/real.hpp"
 
 namespace geosph {
@@ -67,58 +69,67 @@ struct Particles {
   KOKKOS_INLINE_FUNCTION int fluid_begin() const { return n_wall + n_soil; }
   KOKKOS_INLINE_FUNCTION int fluid_end() const { return n; }
 
-  // Calls f(label, view) for every field: one list for allocation, growth and reordering.
+  // The one list of fields: f(label, view, io) for every allocated one drives allocation, growth,
+  // reordering, snapshots, restart and the XDMF index (io/snapshot.hpp). A new field is one line.
   template <class F>
-  void for_each_field(F&& f) {
-    f("geosph::x", x);
-    f("geosph::v", v);
-    f("geosph::a", a);
-    f("geosph::vg", vg);
-    f("geosph::x0", x0);
-    f("geosph::v0", v0);
-    f("geosph::rho0", rho0);
-    f("geosph::m", m);
-    f("geosph::rho", rho);
-    f("geosph::drho", drho);
-    f("geosph::p", p);
-    f("geosph::mat", mat);
-    f("geosph::kind", kind);
-    if (soil_fields) {
-      f("geosph::sigma", sigma);
-      f("geosph::sigma0", sigma0);
-      f("geosph::dsigma", dsigma);
-      f("geosph::R", R);
-      f("geosph::eps_p", eps_p);
-      f("geosph::deps_p", deps_p);
-      f("geosph::X", X);
-      f("geosph::wall_fn", wall_fn);
-      f("geosph::wall_n", wall_n);
-      f("geosph::wall_near", wall_near);
-      f("geosph::friction_load", friction_load);
-    }
-    if (coupling_fields) {
-      f("geosph::porosity", porosity);
-      f("geosph::vg_soil", vg_soil);
-      f("geosph::wet", wet);
-      f("geosph::coupling_force", coupling_force);
-      f("geosph::water_weight", water_weight);
-      f("geosph::grad_p", grad_p);
-    }
-  }
+  void for_each_field(F&& f) { fields_of(*this, f); }
+  template <class F>
+  void for_each_field(F&& f) const { fields_of(*this, f); }
 
   void allocate(int cap, bool with_soil, bool with_coupling = false) {
     soil_fields = with_soil;
     coupling_fields = with_coupling;
-    for_each_field([cap](const auto& label, auto& view) {  // label: a string literal
+    for_each_field([cap](const char* label, auto& view, FieldIo) {
       using V = std::decay_t<decltype(view)>;
-      view = V(label, cap);
+      view = V(std::string(label), cap);
     });
   }
 
   // Grow all fields to hold at least `cap` particles, keeping the first n.
   void reserve(int cap) {
     if (cap <= capacity()) return;
-    for_each_field([cap](const char*, auto& view) { Kokkos::resize(view, cap); });
+    for_each_field([cap](const char*, auto& view, FieldIo) { Kokkos::resize(view, cap); });
+  }
+
+ private:
+  // Snapshot datasets hold a restart's state; the rest is integrator scratch or recomputed from it.
+  template <class Self, class F>
+  static void fields_of(Self& P, F& f) {
+    using S = FieldIo::Shown;
+    f("geosph::x", P.x, FieldIo{"position", S::Geometry});
+    f("geosph::v", P.v, FieldIo{"velocity", S::Vector});
+    f("geosph::a", P.a, FieldIo{"acceleration", S::Vector});
+    f("geosph::vg", P.vg, FieldIo{});
+    f("geosph::x0", P.x0, FieldIo{});
+    f("geosph::v0", P.v0, FieldIo{});
+    f("geosph::rho0", P.rho0, FieldIo{});
+    f("geosph::m", P.m, FieldIo{"mass", S::Scalar});
+    f("geosph::rho", P.rho, FieldIo{"density", S::Scalar});
+    f("geosph::drho", P.drho, FieldIo{"density_rate", S::No});
+    f("geosph::p", P.p, FieldIo{"pressure", S::Scalar});
+    f("geosph::mat", P.mat, FieldIo{"material", S::Scalar});
+    f("geosph::kind", P.kind, FieldIo{"kind", S::Scalar});
+    if (P.soil_fields) {
+      f("geosph::sigma", P.sigma, FieldIo{"stress", S::Tensor6});
+      f("geosph::sigma0", P.sigma0, FieldIo{});
+      f("geosph::dsigma", P.dsigma, FieldIo{"stress_rate", S::No});
+      f("geosph::R", P.R, FieldIo{});
+      f("geosph::eps_p", P.eps_p, FieldIo{"plastic_strain", S::Scalar});
+      f("geosph::deps_p", P.deps_p, FieldIo{"plastic_strain_rate", S::No});
+      f("geosph::X", P.X, FieldIo{"reference_position", S::Vector});
+      f("geosph::wall_fn", P.wall_fn, FieldIo{});
+      f("geosph::wall_n", P.wall_n, FieldIo{});
+      f("geosph::wall_near", P.wall_near, FieldIo{});
+      f("geosph::friction_load", P.friction_load, FieldIo{"friction_load", S::No});
+    }
+    if (P.coupling_fields) {
+      f("geosph::porosity", P.porosity, FieldIo{"porosity", S::Scalar});
+      f("geosph::vg_soil", P.vg_soil, FieldIo{});
+      f("geosph::wet", P.wet, FieldIo{});
+      f("geosph::coupling_force", P.coupling_force, FieldIo{});
+      f("geosph::water_weight", P.water_weight, FieldIo{});
+      f("geosph::grad_p", P.grad_p, FieldIo{});
+    }
   }
 };
 

@@ -49,7 +49,7 @@ void reorder_by_cell(Particles<D>& P, CellGrid<D>& grid) {
       "geosph::neighbour::reorder_keys", Kokkos::RangePolicy<>(0, n),
       KOKKOS_LAMBDA(int i) { keys(i) = kind(i) * nc + cell_of(i); });
   counting_sort(keys, n, kinds * nc, offsets, order, counts);
-  P.for_each_field([&](const char*, auto& view) { detail::permute(view, order, n); });
+  P.for_each_field([&](const char*, auto& view, FieldIo) { detail::permute(view, order, n); });
 }
 
 template <int D>
@@ -75,7 +75,7 @@ int remove_particles(Particles<D>& P, const IntView& flag) {
         const int k = kept_before(i);
         order(flag(i) ? kept + (i - k) : k) = i;
       });
-  P.for_each_field([&](const char*, auto& view) { detail::permute(view, order, n); });
+  P.for_each_field([&](const char*, auto& view, FieldIo) { detail::permute(view, order, n); });
   P.n = kept;
   P.n_soil -= soil_removed;
   return soil_removed;

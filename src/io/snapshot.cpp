@@ -49,24 +49,60 @@ bool read_attribute(hid_t file, const char* name, T& value, hid_t type) {
   return ok;
 }
 
-template <class T>
-bool read_dataset(hid_t file, const char* name, std::vector<T>& data, std::size_t count, hid_t type) {
-  if (H5Lexists(file, name, H5P_DEFAULT) <= 0) return false;
+// Reads dataset `name` of `file` into f (its columns from the shape, integer or real from the
+// type); false when it is not a particle dataset of this build's precision.
+bool read_field(hid_t file, const char* name, SnapshotField& f, std::string& why) {
   hid_t ds = H5Dopen2(file, name, H5P_DEFAULT);
   if (ds < 0) return false;
-  hid_t space = H5Dget_space(ds);
-  const hssize_t n = H5Sget_simple_extent_npoints(space);
-  H5Sclose(space);
-  bool ok = std::size_t(n) == count;
-  if (ok) {
-    data.resize(count);
-    ok = H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) >= 0;
+  hid_t space = H5Dget_space(ds), type = H5Dget_type(ds);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  hsize_t dims[2] = {0, 1};
+  bool ok = rank == 1 || rank == 2;
+  if (ok) H5Sget_simple_extent_dims(space, dims, nullptr);
+  const H5T_class_t cls = H5Tget_class(type);
+  f.name = name;
+  f.cols = rank == 2 ? int(dims[1]) : 1;
+  f.integer = cls == H5T_INTEGER;
+  if (ok && cls == H5T_FLOAT && H5Tget_size(type) != sizeof(Real)) {
+    why = std::string("dataset '") + name + "' is " + (H5Tget_size(type) == 4 ? "float" : "double") +
+          " but this build is " + (sizeof(Real) == 4 ? "float" : "double") + " (restart with the same precision)";
+    ok = false;
   }
+  ok = ok && (cls == H5T_INTEGER || cls == H5T_FLOAT);
+  const std::size_t count = std::size_t(dims[0]) * std::size_t(f.cols);
+  if (ok && f.integer) {
+    f.ints.resize(count);
+    ok = H5Dread(ds, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, f.ints.data()) >= 0;
+  } else if (ok) {
+    f.real.resize(count);
+    ok = H5Dread(ds, real_type(), H5S_ALL, H5S_ALL, H5P_DEFAULT, f.real.data()) >= 0;
+  }
+  H5Tclose(type);
+  H5Sclose(space);
   H5Dclose(ds);
   return ok;
 }
 
+const std::vector<Real> no_reals;
+const std::vector<int> no_ints;
+
 }  // namespace
+
+const SnapshotField* SnapshotData::find(const std::string& name) const {
+  for (const auto& f : fields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+const std::vector<Real>& SnapshotData::real(const std::string& name) const {
+  const SnapshotField* f = find(name);
+  return f && !f->integer ? f->real : no_reals;
+}
+
+const std::vector<int>& SnapshotData::ints(const std::string& name) const {
+  const SnapshotField* f = find(name);
+  return f && f->integer ? f->ints : no_ints;
+}
 
 void write_snapshot(const std::string& path, const SnapshotData& s) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
@@ -82,25 +118,10 @@ void write_snapshot(const std::string& path, const SnapshotData& s) {
     write_attribute(file, "dimension", s.dimension, H5T_NATIVE_INT);
     write_attribute(file, "escaped_soil", s.escaped_soil, H5T_NATIVE_INT);
     write_attribute(file, "escaped_fluid", s.escaped_fluid, H5T_NATIVE_INT);
-    const hid_t rt = real_type();
-    write_dataset(file, "position", s.x, 3, rt);
-    write_dataset(file, "velocity", s.v, 3, rt);
-    write_dataset(file, "acceleration", s.a, 3, rt);
-    write_dataset(file, "mass", s.m, 1, rt);
-    write_dataset(file, "density", s.rho, 1, rt);
-    write_dataset(file, "density_rate", s.drho, 1, rt);
-    write_dataset(file, "pressure", s.p, 1, rt);
-    write_dataset(file, "material", s.material, 1, H5T_NATIVE_INT);
-    write_dataset(file, "kind", s.kind, 1, H5T_NATIVE_INT);
-    if (s.has_soil()) {
-      write_dataset(file, "stress", s.stress, 6, rt);
-      write_dataset(file, "stress_rate", s.stress_rate, 6, rt);
-      write_dataset(file, "plastic_strain", s.plastic_strain, 1, rt);
-      write_dataset(file, "plastic_strain_rate", s.plastic_strain_rate, 1, rt);
-      write_dataset(file, "reference_position", s.reference, 3, rt);
-      write_dataset(file, "friction_load", s.friction_load, 1, rt);
+    for (const auto& f : s.fields) {
+      if (f.integer) write_dataset(file, f.name.c_str(), f.ints, hsize_t(f.cols), H5T_NATIVE_INT);
+      else write_dataset(file, f.name.c_str(), f.real, hsize_t(f.cols), real_type());
     }
-    if (s.has_porosity()) write_dataset(file, "porosity", s.porosity, 1, rt);
   } catch (...) {
     H5Fclose(file);
     std::remove(tmp.c_str());
@@ -126,35 +147,28 @@ SnapshotData read_snapshot(const std::string& path) {
   s.step = long(step);
   read_attribute(file, "escaped_soil", s.escaped_soil, H5T_NATIVE_INT);  // optional: 0 when absent
   read_attribute(file, "escaped_fluid", s.escaped_fluid, H5T_NATIVE_INT);
-  std::size_t n = 0;
-  if (ok && H5Lexists(file, "mass", H5P_DEFAULT) > 0) {
-    hid_t ds = H5Dopen2(file, "mass", H5P_DEFAULT);
-    hid_t space = H5Dget_space(ds);
-    n = std::size_t(H5Sget_simple_extent_npoints(space));
-    H5Sclose(space);
-    H5Dclose(ds);
+  std::string why;
+  H5G_info_t info;
+  ok = ok && H5Gget_info(file, &info) >= 0;
+  for (hsize_t k = 0; ok && k < info.nlinks; ++k) {
+    char name[256];
+    if (H5Lget_name_by_idx(file, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT) < 0) {
+      ok = false;
+      break;
+    }
+    SnapshotField f;
+    ok = read_field(file, name, f, why);
+    if (ok) s.fields.push_back(std::move(f));
   }
-  const hid_t rt = real_type();
-  ok = ok && read_dataset(file, "position", s.x, 3 * n, rt) &&
-       read_dataset(file, "velocity", s.v, 3 * n, rt) &&
-       read_dataset(file, "acceleration", s.a, 3 * n, rt) && read_dataset(file, "mass", s.m, n, rt) &&
-       read_dataset(file, "density", s.rho, n, rt) &&
-       read_dataset(file, "density_rate", s.drho, n, rt) &&
-       read_dataset(file, "pressure", s.p, n, rt) &&
-       read_dataset(file, "material", s.material, n, H5T_NATIVE_INT) &&
-       read_dataset(file, "kind", s.kind, n, H5T_NATIVE_INT);
-  if (ok && H5Lexists(file, "stress", H5P_DEFAULT) > 0)
-    ok = read_dataset(file, "stress", s.stress, 6 * n, rt) &&
-         read_dataset(file, "stress_rate", s.stress_rate, 6 * n, rt) &&
-         read_dataset(file, "plastic_strain", s.plastic_strain, n, rt) &&
-         read_dataset(file, "plastic_strain_rate", s.plastic_strain_rate, n, rt) &&
-         read_dataset(file, "reference_position", s.reference, 3 * n, rt) &&
-         read_dataset(file, "friction_load", s.friction_load, n, rt);
-  if (ok && H5Lexists(file, "porosity", H5P_DEFAULT) > 0) ok = read_dataset(file, "porosity", s.porosity, n, rt);
   H5Fclose(file);
+  // every dataset one row per particle
+  const SnapshotField* mass = s.find("mass");
+  ok = ok && mass && s.find("position") && s.find("kind");
+  for (const auto& f : s.fields)
+    ok = ok && (f.integer ? f.ints.size() : f.real.size()) == s.size() * std::size_t(f.cols);
   if (!ok)
-    throw InputError(path + ": not a complete GeoSPH snapshot (missing or mismatched datasets; "
-                            "written with another precision?)");
+    throw InputError(path + ": not a complete GeoSPH snapshot (" +
+                     (why.empty() ? std::string("missing or mismatched datasets") : why) + ")");
   return s;
 }
 
@@ -177,6 +191,13 @@ bool read_snapshot_header(const std::string& path, double& time, std::size_t& pa
   return ok;
 }
 
+XdmfEntry xdmf_entry(const std::string& file, const SnapshotData& s) {
+  XdmfEntry e{file, s.time, s.size(), {}};
+  for (const auto& f : s.fields)
+    if (f.shown != FieldIo::Shown::No) e.datasets.push_back({f.name, f.cols, f.shown, f.integer});
+  return e;
+}
+
 void write_xdmf(const std::string& path, const std::vector<XdmfEntry>& entries) {
   const char* prec = std::is_same<Real, float>::value ? "4" : "8";
   std::ostringstream x;
@@ -184,40 +205,27 @@ void write_xdmf(const std::string& path, const std::vector<XdmfEntry>& entries) 
     << "<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const auto& e : entries) {
     const std::size_t n = e.particles;
-    auto item = [&](const char* ds, int cols, const char* type, const char* p) {
+    auto item = [&](const XdmfEntry::Shown& d) {
       std::ostringstream s;
       s << "<DataItem Dimensions=\"" << n;
-      if (cols > 1) s << " " << cols;
-      s << "\" NumberType=\"" << type << "\" Precision=\"" << p << "\" Format=\"HDF\">" << e.file
-        << ":/" << ds << "</DataItem>";
+      if (d.cols > 1) s << " " << d.cols;
+      s << "\" NumberType=\"" << (d.integer ? "Int" : "Float") << "\" Precision=\"" << (d.integer ? "4" : prec)
+        << "\" Format=\"HDF\">" << e.file << ":/" << d.name << "</DataItem>";
       return s.str();
     };
     x << "<Grid Name=\"t\" GridType=\"Uniform\">\n<Time Value=\"" << e.time << "\"/>\n"
-      << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
-      << "<Geometry GeometryType=\"XYZ\">" << item("position", 3, "Float", prec) << "</Geometry>\n";
-    const char* vecs[] = {"velocity", "acceleration"};
-    for (const char* v : vecs)
-      x << "<Attribute Name=\"" << v << "\" AttributeType=\"Vector\" Center=\"Node\">"
-        << item(v, 3, "Float", prec) << "</Attribute>\n";
-    const char* scalars[] = {"density", "pressure", "mass"};
-    for (const char* v : scalars)
-      x << "<Attribute Name=\"" << v << "\" AttributeType=\"Scalar\" Center=\"Node\">"
-        << item(v, 1, "Float", prec) << "</Attribute>\n";
-    if (e.soil) {
-      x << "<Attribute Name=\"stress\" AttributeType=\"Tensor6\" Center=\"Node\">"
-        << item("stress", 6, "Float", prec) << "</Attribute>\n"
-        << "<Attribute Name=\"plastic_strain\" AttributeType=\"Scalar\" Center=\"Node\">"
-        << item("plastic_strain", 1, "Float", prec) << "</Attribute>\n"
-        << "<Attribute Name=\"reference_position\" AttributeType=\"Vector\" Center=\"Node\">"
-        << item("reference_position", 3, "Float", prec) << "</Attribute>\n";
+      << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n";
+    for (const auto& d : e.datasets)
+      if (d.shown == FieldIo::Shown::Geometry) x << "<Geometry GeometryType=\"XYZ\">" << item(d) << "</Geometry>\n";
+    for (const auto& d : e.datasets) {
+      const char* type = d.shown == FieldIo::Shown::Vector    ? "Vector"
+                         : d.shown == FieldIo::Shown::Tensor6 ? "Tensor6"
+                         : d.shown == FieldIo::Shown::Scalar  ? "Scalar"
+                                                              : nullptr;
+      if (!type) continue;
+      x << "<Attribute Name=\"" << d.name << "\" AttributeType=\"" << type << "\" Center=\"Node\">" << item(d)
+        << "</Attribute>\n";
     }
-    if (e.porous)
-      x << "<Attribute Name=\"porosity\" AttributeType=\"Scalar\" Center=\"Node\">"
-        << item("porosity", 1, "Float", prec) << "</Attribute>\n";
-    const char* ints[] = {"material", "kind"};
-    for (const char* v : ints)
-      x << "<Attribute Name=\"" << v << "\" AttributeType=\"Scalar\" Center=\"Node\">"
-        << item(v, 1, "Int", "4") << "</Attribute>\n";
     x << "</Grid>\n";
   }
   x << "</Grid>\n</Domain>\n</Xdmf>\n";

@@ -100,12 +100,13 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
     sim.restore(s);
     next_index = s.index + 1;
     r.probes = earlier_probes((out / "probes.csv").string(), r.probe_names.size() + 1, s.time);
+    const XdmfEntry shown = xdmf_entry("", sim.capture(s.index));  // the datasets this case shows
     for (int k = 0; k <= s.index; ++k) {  // keep the index of snapshots already in this folder
       double t = 0;
       std::size_t count = 0;
       bool soil = false;
       if (read_snapshot_header((out / snapshot_name(k)).string(), t, count, soil) && t <= s.time)
-        index.push_back({snapshot_name(k), t, count, soil, sim.particle_views().coupling_fields});
+        index.push_back({snapshot_name(k), t, count, shown.datasets});
     }
   } else {
     for (const auto& e : fs::directory_iterator(out, ec)) {  // stale files of an earlier run
@@ -148,8 +149,7 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
         r.first_failure_time = sim.time();
       }
     }
-    index.push_back({name, sim.time(), std::size_t(sim.particles()), sim.particle_views().soil_fields,
-                     sim.particle_views().coupling_fields});
+    index.push_back(xdmf_entry(name, data));
     write_xdmf((out / "particles.xdmf").string(), index);
     write_file_atomically((out / "probes.csv").string(), probes_csv(r));
     r.last_snapshot = (out / name).string();

@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <type_traits>
 
 #include "boundary/adami_wall.hpp"
 #include "boundary/wall_motion.hpp"
@@ -669,29 +670,6 @@ void from_host(const std::vector<T>& in, int n, const Kokkos::View<T*>& v) {
   Kokkos::deep_copy(v, h);
 }
 
-// The one list of what a snapshot holds: f(device field, snapshot vector) for each.
-template <class Parts, class Snap, class F>
-void for_each_snapshot_field(Parts& P, Snap& s, F&& f) {
-  f(P.x, s.x);
-  f(P.v, s.v);
-  f(P.a, s.a);
-  f(P.m, s.m);
-  f(P.rho, s.rho);
-  f(P.drho, s.drho);
-  f(P.p, s.p);
-  f(P.mat, s.material);
-  f(P.kind, s.kind);
-  if (P.soil_fields) {
-    f(P.sigma, s.stress);
-    f(P.dsigma, s.stress_rate);
-    f(P.eps_p, s.plastic_strain);
-    f(P.deps_p, s.plastic_strain_rate);
-    f(P.X, s.reference);
-    f(P.friction_load, s.friction_load);
-  }
-  if (P.coupling_fields) f(P.porosity, s.porosity);
-}
-
 }  // namespace
 
 template <int D>
@@ -704,7 +682,18 @@ SnapshotData Simulation<D>::capture(int index) const {
   s.escaped_soil = escaped_soil_;
   s.escaped_fluid = escaped_fluid_;
   const int n = P_.n;
-  for_each_snapshot_field(P_, s, [n](const auto& view, auto& vec) { to_host(view, n, vec); });
+  P_.for_each_field([&](const char*, const auto& view, FieldIo io) {
+    if (!io.dataset) return;
+    SnapshotField f;
+    f.name = io.dataset;
+    f.shown = io.shown;
+    using V = std::decay_t<decltype(view)>;
+    f.integer = std::is_same<typename V::value_type, int>::value;
+    f.cols = V::rank == 1 ? 1 : (V::rank == 2 && view.extent(1) == 6 ? 6 : 3);
+    if constexpr (std::is_same<typename V::value_type, int>::value) to_host(view, n, f.ints);
+    else to_host(view, n, f.real);
+    s.fields.push_back(std::move(f));
+  });
   return s;
 }
 
@@ -721,8 +710,8 @@ void Simulation<D>::restore(const SnapshotData& s) {
   const int n = int(s.size());
   int n_wall = 0, n_soil = 0;
   for (int i = 0; i < n; ++i) {
-    n_wall += s.kind[i] == int(Kind::Wall);
-    n_soil += s.kind[i] == int(Kind::Soil);
+    n_wall += s.kind()[i] == int(Kind::Wall);
+    n_soil += s.kind()[i] == int(Kind::Soil);
   }
   if (n_wall != P_.n_wall) throw InputError("snapshot's wall particle count differs from the case's");
   if (n_soil + s.escaped_soil != P_.n_soil)
@@ -738,7 +727,16 @@ void Simulation<D>::restore(const SnapshotData& s) {
     throw InputError(std::string("the snapshot ") + (s.has_porosity() ? "holds" : "lacks") +
                      " the porosity but the case " + (P_.coupling_fields ? "couples" : "does not couple") +
                      " soil and water");
-  for_each_snapshot_field(P_, s, [n](const auto& view, const auto& vec) { from_host(vec, n, view); });
+  P_.for_each_field([&](const char*, auto& view, FieldIo io) {
+    if (!io.dataset) return;
+    const SnapshotField* f = s.find(io.dataset);
+    if (!f) throw InputError(std::string("the snapshot lacks the dataset '") + io.dataset + "' this case restarts from");
+    if constexpr (std::is_same<typename std::decay_t<decltype(view)>::value_type, int>::value) {
+      from_host(f->ints, n, view);
+    } else {
+      from_host(f->real, n, view);
+    }
+  });
   time_ = s.time;
   step_ = s.step;
   // Wall state and the cell list for probes; the stored forces are kept.

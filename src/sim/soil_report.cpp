@@ -19,9 +19,9 @@ namespace {
 double initial_extent(const SnapshotData& s, int a, double dp) {
   double lo = std::numeric_limits<double>::max(), hi = -lo;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] != int(Kind::Soil)) continue;
-    lo = std::min(lo, double(s.reference[3 * i + a]));
-    hi = std::max(hi, double(s.reference[3 * i + a]));
+    if (s.kind()[i] != int(Kind::Soil)) continue;
+    lo = std::min(lo, double(s.reference()[3 * i + a]));
+    hi = std::max(hi, double(s.reference()[3 * i + a]));
   }
   return hi >= lo ? hi - lo + dp : 0;
 }
@@ -32,7 +32,7 @@ double initial_extent(const SnapshotData& s, int a, double dp) {
 void deposit_fronts(const SnapshotData& s, double across, SoilReport& r) {
   std::vector<std::pair<double, double>> xv;  // (x, volume)
   for (std::size_t i = 0; i < s.size(); ++i)
-    if (s.kind[i] == int(Kind::Soil)) xv.push_back({s.x[3 * i], double(s.m[i]) / s.rho[i]});
+    if (s.kind()[i] == int(Kind::Soil)) xv.push_back({s.x()[3 * i], double(s.m()[i]) / s.rho()[i]});
   if (xv.empty() || !(r.initial_height > 0) || !(across > 0)) return;
   std::sort(xv.begin(), xv.end());
   std::vector<double> x(xv.size()), cum(xv.size() + 1, 0.0);
@@ -69,19 +69,19 @@ SoilReport soil_report(const Case& c, const SnapshotData& s) {
   std::map<long long, Column> columns;
   std::map<long long, std::vector<std::pair<double, bool>>> rows;  // reference row -> (X0, moved)
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] != int(Kind::Soil)) continue;
-    const double x = s.x[3 * i], y = s.x[3 * i + up];
+    if (s.kind()[i] != int(Kind::Soil)) continue;
+    const double x = s.x()[3 * i], y = s.x()[3 * i + up];
     auto& col = columns[std::llround(std::floor(x / dp))];
     if (col.count == 0 || y > col.top) col.top = y;
     ++col.count;
-    col.volume += double(s.m[i]) / s.rho[i];
+    col.volume += double(s.m()[i]) / s.rho()[i];
     double d2 = 0;
     for (int a = 0; a < D; ++a) {
-      const double d = s.x[3 * i + a] - s.reference[3 * i + a];
+      const double d = s.x()[3 * i + a] - s.reference()[3 * i + a];
       d2 += d * d;
     }
-    rows[std::llround(std::floor(s.reference[3 * i + up] / dp))].push_back(
-        {s.reference[3 * i], d2 > moved * moved});
+    rows[std::llround(std::floor(s.reference()[3 * i + up] / dp))].push_back(
+        {s.reference()[3 * i], d2 > moved * moved});
   }
   std::ostringstream p;
   p << "x,surface,particles,thickness\n" << std::setprecision(8);

@@ -81,16 +81,16 @@ TEST(Heave, DarcyBeforeHeaveAndLiftAtTheCriticalGradient) {
     double u = 0, sy = 0, sz = 0, wy = 0, wp = 0, wyy = 0, wyp = 0;
     int nu = 0, ns = 0, nw = 0;
     for (std::size_t i = 0; i < s.size(); ++i) {
-      const double y = s.x[3 * i + 1];
-      if (s.kind[i] == int(Kind::Fluid) && y > 0.25 * Hs && y < 0.75 * Hs) {
-        wy += y, wp += s.p[i], wyy += y * y, wyp += y * s.p[i];
+      const double y = s.x()[3 * i + 1];
+      if (s.kind()[i] == int(Kind::Fluid) && y > 0.25 * Hs && y < 0.75 * Hs) {
+        wy += y, wp += s.p()[i], wyy += y * y, wyp += y * s.p()[i];
         ++nw;
       }
-      if (s.kind[i] != int(Kind::Soil)) continue;
-      const double Y = s.reference[3 * i + 1];
+      if (s.kind()[i] != int(Kind::Soil)) continue;
+      const double Y = s.reference()[3 * i + 1];
       if (Y < 0.5 * Hs) u += y - Y, ++nu;
       if (std::fabs(Y - 0.5 * Hs) <= 0.05 * Hs) {
-        sy += s.stress[6 * i + 3];  // yy (Tensor6 order xx xy xz yy yz zz)
+        sy += s.stress()[6 * i + 3];  // yy (Tensor6 order xx xy xz yy yz zz)
         sz += Hs - Y;
         ++ns;
       }
@@ -135,14 +135,25 @@ TEST(Heave, DarcyBeforeHeaveAndLiftAtTheCriticalGradient) {
     }
   }
   ASSERT_GT(t_lift, 0) << "the layer never lifted";
+  // the head loss across the layer (piezometers under the sieve and in the water above) over the
+  // same window: Darcy's q = K i as a permeameter measures it
+  double hq = 0, hi = 0;
+  for (const auto& row : r.probes) {
+    const double q = q_at(row[0]);
+    if (q >= 0.3 * q_c && q <= 0.6 * q_c) hq += q * q, hi += q * i_global(row);
+  }
+  ASSERT_GT(hi, 0);
+  const double K_head = hq / hi;
   double i_lift = 0, best = 1e9;
   for (const auto& row : r.probes)
     if (std::fabs(row[0] - t_lift) < best) best = std::fabs(row[0] - t_lift), i_lift = i_global(row);
   std::printf("heave: lower half's largest uplift below 0.8 q_c %.2e m (%.3f dp); lifts at t = %.3f s, q / q_c = %.3f, "
               "i = %.4f vs i_c %.4f (%+.2f %%); sigma'_v at mid-depth %.1f Pa vs %.1f "
-              "(%+.2f %%) and, not gated, K from q / i_interior %.5f m/s (%+.2f %%), over 0.3-0.6 q_c\n",
+              "(%+.2f %%); K from q / i_head %.5f m/s (%+.2f %%) and, not gated, from q / i_interior %.5f m/s "
+              "(%+.2f %%), over 0.3-0.6 q_c\n",
               still, still / c.dp, t_lift, q_at(t_lift) / q_c, i_lift, i_c, 100 * (i_lift / i_c - 1),
-              sv_run / n_sv, sv_th / n_sv, 100 * (sv_run / sv_th - 1), K_run, 100 * (K_run / K - 1));
+              sv_run / n_sv, sv_th / n_sv, 100 * (sv_run / sv_th - 1), K_head, 100 * (K_head / K - 1), K_run,
+              100 * (K_run / K - 1));
   EXPECT_LT(still, 0.02 * c.dp) << "the layer moved below the critical gradient";
   EXPECT_NEAR(i_lift, i_c, 0.05 * i_c) << "the gradient at which the layer lifts";
   EXPECT_NEAR(sv_run / sv_th, 1.0, 0.03) << "sigma'_v under upward seepage";

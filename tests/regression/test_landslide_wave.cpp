@@ -33,9 +33,9 @@ TEST(LandslideWave, Case1SlideEntersTheWaterAndRaisesWg1) {
   const SnapshotData s = read_snapshot(r.last_snapshot);
   int soil = 0, under = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] != int(Kind::Soil)) continue;
+    if (s.kind()[i] != int(Kind::Soil)) continue;
     ++soil;
-    under += s.x[3 * i] > x_gate && s.x[3 * i + 1] < H;
+    under += s.x()[3 * i] > x_gate && s.x()[3 * i + 1] < H;
   }
   ASSERT_GT(soil, 0);
   const double f_under = double(under) / soil;

@@ -137,16 +137,16 @@ TEST(MovingWalls, AcceleratedTankIsHydrostaticInItsFrame) {
   // Walls: moved by d, every one (their x extent), and none vertically.
   double lo0 = 1e9, lo1 = 1e9, hi0 = -1e9, hi1 = -1e9, ylo0 = 1e9, ylo1 = 1e9;
   for (std::size_t k = 0; k < first.size(); ++k)
-    if (first.kind[k] == int(Kind::Wall)) {
-      lo0 = std::min(lo0, double(first.x[3 * k]));
-      hi0 = std::max(hi0, double(first.x[3 * k]));
-      ylo0 = std::min(ylo0, double(first.x[3 * k + 1]));
+    if (first.kind()[k] == int(Kind::Wall)) {
+      lo0 = std::min(lo0, double(first.x()[3 * k]));
+      hi0 = std::max(hi0, double(first.x()[3 * k]));
+      ylo0 = std::min(ylo0, double(first.x()[3 * k + 1]));
     }
   for (std::size_t k = 0; k < last.size(); ++k)
-    if (last.kind[k] == int(Kind::Wall)) {
-      lo1 = std::min(lo1, double(last.x[3 * k]));
-      hi1 = std::max(hi1, double(last.x[3 * k]));
-      ylo1 = std::min(ylo1, double(last.x[3 * k + 1]));
+    if (last.kind()[k] == int(Kind::Wall)) {
+      lo1 = std::min(lo1, double(last.x()[3 * k]));
+      hi1 = std::max(hi1, double(last.x()[3 * k]));
+      ylo1 = std::min(ylo1, double(last.x()[3 * k + 1]));
     }
   const double tol_x = sizeof(Real) == 4 ? 1e-5 : 1e-9;
   EXPECT_NEAR(lo1 - lo0, d, tol_x * (1 + d));
@@ -157,13 +157,13 @@ TEST(MovingWalls, AcceleratedTankIsHydrostaticInItsFrame) {
   std::vector<double> xs, zs, ps;
   double volume = 0, mass = 0;
   for (std::size_t k = 0; k < last.size(); ++k) {
-    if (last.kind[k] != int(Kind::Fluid)) continue;
-    volume += double(last.m[k]) / double(last.rho[k]);
-    mass += last.m[k];
-    const double x = double(last.x[3 * k]) - d, z = last.x[3 * k + 1];
+    if (last.kind()[k] != int(Kind::Fluid)) continue;
+    volume += double(last.m()[k]) / double(last.rho()[k]);
+    mass += last.m()[k];
+    const double x = double(last.x()[3 * k]) - d, z = last.x()[3 * k + 1];
     xs.push_back(x);
     zs.push_back(z);
-    ps.push_back(last.p[k]);
+    ps.push_back(last.p()[k]);
   }
   const double H = volume / L;  // mean depth: the surface plane passes through (L/2, H)
   std::vector<double> xi, zi, pi;
@@ -189,12 +189,12 @@ TEST(MovingWalls, AcceleratedTankIsHydrostaticInItsFrame) {
   // L + dp/2 in the tank's frame) against rho g eta^2 / 2, eta the depth at each wall particle.
   double F[2] = {0, 0}, Fx[2] = {0, 0};
   for (std::size_t k = 0; k < last.size(); ++k) {
-    if (last.kind[k] != int(Kind::Wall)) continue;
-    const double x = double(last.x[3 * k]) - d, z = last.x[3 * k + 1];
+    if (last.kind()[k] != int(Kind::Wall)) continue;
+    const double x = double(last.x()[3 * k]) - d, z = last.x()[3 * k + 1];
     const int side = std::fabs(x + dp / 2) < 0.1 * dp ? 0 : std::fabs(x - L - dp / 2) < 0.1 * dp ? 1 : -1;
     if (side < 0 || z < 0) continue;
     const double eta = H - A / g * (x - L / 2);
-    F[side] += last.p[k] * dp;
+    F[side] += last.p()[k] * dp;
     Fx[side] += std::max(rho * g * (eta - z), 0.0) * dp;
   }
   const double mass_A = mass * A;  // the force the walls' load difference must supply

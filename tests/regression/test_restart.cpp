@@ -32,10 +32,10 @@ void expect_restart_bit_identical(const std::string& file, const std::vector<std
   const SnapshotData mid = read_snapshot(cont.restart);
   ASSERT_GT(sa.step - mid.step, 100) << "the continuation must run many steps";
   EXPECT_EQ(snapshot_difference(sa, sb), "") << "the continued run differs from the uninterrupted one";
-  EXPECT_FALSE(mid.x == sa.x) << "nothing moved between the restart snapshot and the end";
+  EXPECT_FALSE(mid.x() == sa.x()) << "nothing moved between the restart snapshot and the end";
   if (mid.has_soil()) {
-    EXPECT_FALSE(mid.stress == sa.stress);
-    EXPECT_FALSE(mid.plastic_strain == sa.plastic_strain) << "the soil must be yielding across the restart";
+    EXPECT_FALSE(mid.stress() == sa.stress());
+    EXPECT_FALSE(mid.real("plastic_strain") == sa.real("plastic_strain")) << "the soil must be yielding across the restart";
   }
 }
 

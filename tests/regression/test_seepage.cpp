@@ -35,10 +35,10 @@ Flow water_flow(const SnapshotData& s) {
   double nsum = 0;
   int count = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] != int(Kind::Fluid)) continue;
-    f.mass += s.m[i];
-    f.u += s.m[i] * s.v[3 * i];
-    nsum += s.porosity[i];
+    if (s.kind()[i] != int(Kind::Fluid)) continue;
+    f.mass += s.m()[i];
+    f.u += s.m()[i] * s.v()[3 * i];
+    nsum += s.porosity()[i];
     ++count;
   }
   f.u /= f.mass;

@@ -35,12 +35,12 @@ void check_at_rest(double nu) {
   const double H = 0.4, W = 0.2, rho = 1800, g = 9.81, dp = c.dp;
   std::map<long, std::array<double, 4>> rows;  // sum sxx, sum syy, count, sum Y
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] != int(Kind::Soil)) continue;
-    const double X = s.reference[3 * i], Y = s.reference[3 * i + 1];
+    if (s.kind()[i] != int(Kind::Soil)) continue;
+    const double X = s.reference()[3 * i], Y = s.reference()[3 * i + 1];
     if (X < 0.2 * W || X > 0.8 * W || Y < 0.06 || Y > 0.25) continue;
     auto& row = rows[std::lround(std::floor(Y / dp))];
-    row[0] += s.stress[6 * i + 0];  // xx (Tensor6 order xx xy xz yy yz zz)
-    row[1] += s.stress[6 * i + 3];  // yy
+    row[0] += s.stress()[6 * i + 0];  // xx (Tensor6 order xx xy xz yy yz zz)
+    row[1] += s.stress()[6 * i + 3];  // yy
     row[2] += 1;
     row[3] += Y;
   }
@@ -81,11 +81,11 @@ void check_geostatic(const std::string& file, const std::vector<std::string>& se
   double worst = 0;
   int n = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] != int(Kind::Soil)) continue;
-    const double y = s.x[3 * i + 1], sv = -rho * g_v * (H - y);
-    worst = std::max(worst, std::fabs(s.stress[6 * i + 3] - sv) / scale);       // yy
-    worst = std::max(worst, std::fabs(s.stress[6 * i + 0] - K0 * sv) / scale);  // xx
-    worst = std::max(worst, std::fabs(s.stress[6 * i + 5] - K0 * sv) / scale);  // zz
+    if (s.kind()[i] != int(Kind::Soil)) continue;
+    const double y = s.x()[3 * i + 1], sv = -rho * g_v * (H - y);
+    worst = std::max(worst, std::fabs(s.stress()[6 * i + 3] - sv) / scale);       // yy
+    worst = std::max(worst, std::fabs(s.stress()[6 * i + 0] - K0 * sv) / scale);  // xx
+    worst = std::max(worst, std::fabs(s.stress()[6 * i + 5] - K0 * sv) / scale);  // zz
     ++n;
   }
   std::printf("geostatic %s: %d soil particles, worst error %.1e of rho g H\n", file.c_str(), n, worst);

@@ -145,7 +145,7 @@ TEST(SoilCollapse, FrictionStopsTheFrontFailureSurfaceRestAndConstantVolume) {
   const SnapshotData snap = read_snapshot(r.last_snapshot);  // t = 1.5 s
   double lowest = 1e9;
   for (std::size_t k = 0; k < snap.size(); ++k)
-    if (snap.kind[k] == 1) lowest = std::min(lowest, double(snap.x[3 * k + 1]));
+    if (snap.kind()[k] == 1) lowest = std::min(lowest, double(snap.x()[3 * k + 1]));
   const double dp = 0.2 / 40;
   std::printf("collapse: lowest soil particle %.2f dp above the floor\n", lowest / dp);
   EXPECT_GT(lowest, 0.0) << "a soil particle ended inside the floor";

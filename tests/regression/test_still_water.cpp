@@ -45,9 +45,9 @@ TEST(StillWater, HydrostaticPressureAfterSettling) {
     double v = 0;
     mass = 0;
     for (std::size_t i = 0; i < s.size(); ++i)
-      if (s.kind[i] == int(Kind::Fluid)) {
-        v += double(s.m[i]) / double(s.rho[i]);
-        mass += s.m[i];
+      if (s.kind()[i] == int(Kind::Fluid)) {
+        v += double(s.m()[i]) / double(s.rho()[i]);
+        mass += s.m()[i];
       }
     return v;
   };
@@ -65,11 +65,11 @@ TEST(StillWater, HydrostaticPressureAfterSettling) {
   std::map<int, std::pair<double, int>> rows;
   double vmax = 0;
   for (std::size_t i = 0; i < last.size(); ++i) {
-    if (last.kind[i] != int(Kind::Fluid)) continue;
-    const double z = last.x[3 * i + 1];
-    vmax = std::max(vmax, std::hypot(double(last.v[3 * i]), double(last.v[3 * i + 1])));
+    if (last.kind()[i] != int(Kind::Fluid)) continue;
+    const double z = last.x()[3 * i + 1];
+    vmax = std::max(vmax, std::hypot(double(last.v()[3 * i]), double(last.v()[3 * i + 1])));
     const int row = int(std::floor(z / dp));
-    rows[row].first += last.p[i];
+    rows[row].first += last.p()[i];
     rows[row].second += 1;
   }
   double worst = 0;

@@ -38,19 +38,19 @@ TEST(SubmergedColumn, EffectiveStressAndPorePressure) {
   std::map<long, std::array<double, 4>> soil_rows;   // sum sxx, sum syy, count, sum Y
   std::map<long, std::array<double, 3>> water_rows;  // sum p, count, sum y
   for (std::size_t i = 0; i < s.size(); ++i) {
-    const double x = s.x[3 * i], y = s.x[3 * i + 1];
-    if (s.kind[i] == int(Kind::Soil)) {
-      const double X = s.reference[3 * i], Y = s.reference[3 * i + 1];
+    const double x = s.x()[3 * i], y = s.x()[3 * i + 1];
+    if (s.kind()[i] == int(Kind::Soil)) {
+      const double X = s.reference()[3 * i], Y = s.reference()[3 * i + 1];
       if (X < 0.2 * W || X > 0.8 * W || Y < 0.06 || Y > 0.25) continue;
       auto& row = soil_rows[std::lround(std::floor(Y / dp))];
-      row[0] += s.stress[6 * i + 0];  // xx (Tensor6 order xx xy xz yy yz zz)
-      row[1] += s.stress[6 * i + 3];  // yy
+      row[0] += s.stress()[6 * i + 0];  // xx (Tensor6 order xx xy xz yy yz zz)
+      row[1] += s.stress()[6 * i + 3];  // yy
       row[2] += 1;
       row[3] += Y;
-    } else if (s.kind[i] == int(Kind::Fluid)) {
+    } else if (s.kind()[i] == int(Kind::Fluid)) {
       if (x < 0.2 * W || x > 0.8 * W || y < 0.06 || y > 0.25) continue;
       auto& row = water_rows[std::lround(std::floor(y / dp))];
-      row[0] += s.p[i];
+      row[0] += s.p()[i];
       row[1] += 1;
       row[2] += y;
     }

@@ -28,13 +28,13 @@ Averages central(const SnapshotData& s, double W) {
   double sp = 0, ss = 0;
   int np = 0, ns = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    const double x = s.x[3 * i], y = s.x[3 * i + 1];
+    const double x = s.x()[3 * i], y = s.x()[3 * i + 1];
     if (x < 0.25 * W || x > 0.75 * W || y < 0.25 * W || y > 0.75 * W) continue;
-    if (s.kind[i] == int(Kind::Fluid)) {
-      sp += s.p[i];
+    if (s.kind()[i] == int(Kind::Fluid)) {
+      sp += s.p()[i];
       ++np;
-    } else if (s.kind[i] == int(Kind::Soil)) {
-      ss += s.stress[6 * i + 3];  // yy (Tensor6 order xx xy xz yy yz zz)
+    } else if (s.kind()[i] == int(Kind::Soil)) {
+      ss += s.stress()[6 * i + 3];  // yy (Tensor6 order xx xy xz yy yz zz)
       ++ns;
     }
   }

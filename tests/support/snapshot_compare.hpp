@@ -14,28 +14,12 @@ inline std::string snapshot_difference(const SnapshotData& a, const SnapshotData
   if (a.time != b.time) return "time";
   if (a.size() != b.size()) return "particle count";
   if (a.escaped_soil != b.escaped_soil || a.escaped_fluid != b.escaped_fluid) return "escaped counts";
-  const struct {
-    const char* name;
-    const std::vector<Real>& x;
-    const std::vector<Real>& y;
-  } fields[] = {{"position", a.x, b.x},
-                {"velocity", a.v, b.v},
-                {"acceleration", a.a, b.a},
-                {"mass", a.m, b.m},
-                {"density", a.rho, b.rho},
-                {"density_rate", a.drho, b.drho},
-                {"pressure", a.p, b.p},
-                {"stress", a.stress, b.stress},
-                {"stress_rate", a.stress_rate, b.stress_rate},
-                {"plastic_strain", a.plastic_strain, b.plastic_strain},
-                {"plastic_strain_rate", a.plastic_strain_rate, b.plastic_strain_rate},
-                {"reference_position", a.reference, b.reference},
-                {"friction_load", a.friction_load, b.friction_load},
-                {"porosity", a.porosity, b.porosity}};
-  for (const auto& f : fields)
-    if (f.x != f.y) return f.name;
-  if (a.material != b.material) return "material";
-  if (a.kind != b.kind) return "kind";
+  for (const auto& f : a.fields) {  // every dataset, both ways
+    const SnapshotField* g = b.find(f.name);
+    if (!g || g->integer != f.integer || g->cols != f.cols || g->real != f.real || g->ints != f.ints) return f.name;
+  }
+  for (const auto& g : b.fields)
+    if (!a.find(g.name)) return g.name;
   return "";
 }
 

@@ -1,0 +1,14 @@
+// How a particle field goes into snapshots (host-only metadata, no Kokkos): its dataset name
+// (nullptr: not written) and how the XDMF index shows it to ParaView (No: in the file for
+// restarts, not shown).
+#pragma once
+
+namespace geosph {
+
+struct FieldIo {
+  enum class Shown : int { No, Geometry, Scalar, Vector, Tensor6 };
+  const char* dataset = nullptr;
+  Shown shown = Shown::No;
+};
+
+}  // namespace geosph
