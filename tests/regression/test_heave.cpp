@@ -9,9 +9,11 @@
 //      under the sieve and in the water above, is i_c = gamma' / gamma_w = 0.90 within 5 %;
 //   3. before heave (0.3 <= q / q_c <= 0.6) sigma'_v at mid-depth is -(gamma' - i gamma_w) z
 //      within 3 %, i the interior pressure gradient (water in the middle half of the layer,
-//      fitted per snapshot).
+//      fitted per snapshot);
+//   4. over the same window, q = K i within 3 % with i the head loss across the layer (the
+//      piezometers under the sieve and above it, as a permeameter reads it).
 // Printed, not asserted (it misses the 3 %, docs/validation/saturated_soil.md): K from
-// q / i over the same window.
+// q / i with i the interior gradient.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -157,6 +159,7 @@ TEST(Heave, DarcyBeforeHeaveAndLiftAtTheCriticalGradient) {
   EXPECT_LT(still, 0.02 * c.dp) << "the layer moved below the critical gradient";
   EXPECT_NEAR(i_lift, i_c, 0.05 * i_c) << "the gradient at which the layer lifts";
   EXPECT_NEAR(sv_run / sv_th, 1.0, 0.03) << "sigma'_v under upward seepage";
+  EXPECT_NEAR(K_head / K, 1.0, 0.03) << "Darcy's q = K i from the head loss across the layer (measured +2.94 %)";
 }
 
 }  // namespace
