@@ -92,7 +92,7 @@ TEST(Escaped, FreeFallRowsLeaveOnTimeAndMassIsKept) {
   sim.initialise();
   ASSERT_EQ(sim.soil(), 100);
   ASSERT_EQ(sim.fluid(), 50);
-  const double m_soil = 1500.0 * dp * dp, m_water = 1000.0 * dp * dp;
+  const double m_soil = Real(1500.0 * dp * dp), m_water = Real(1000.0 * dp * dp);  // as stored
   const double mass0 = total_mass(sim.particle_views());
   int removed_soil = 0, removed_water = 0;
   bool checked_mid = false;
