@@ -27,6 +27,7 @@
 #include "io/snapshot.hpp"
 #include "sim/run.hpp"
 #include "sim/wall_motion_from_case.hpp"
+#include "support/run_snapshots.hpp"
 
 namespace geosph {
 namespace {
@@ -71,15 +72,7 @@ TEST(Heave, DarcyBeforeHeaveAndLiftAtTheCriticalGradient) {
   // per snapshot: the lower half's mean uplift, the interior pressure gradient (least squares over
   // the water in the middle half of the layer), sigma'_yy on the rows within 0.05 Hs of mid-depth
   std::vector<double> times, uplift, grad, sv_mid, z_mid;
-  for (int k = 1;; ++k) {
-    char name[64];
-    std::snprintf(name, sizeof name, "/particles_%06d.h5", k);
-    SnapshotData s;
-    try {
-      s = read_snapshot(opt.out_dir + name);
-    } catch (const std::exception&) {
-      break;
-    }
+  for_each_run_snapshot(opt.out_dir, 1, [&](const SnapshotData& s) {
     double u = 0, sy = 0, sz = 0, wy = 0, wp = 0, wyy = 0, wyp = 0;
     int nu = 0, ns = 0, nw = 0;
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -105,7 +98,7 @@ TEST(Heave, DarcyBeforeHeaveAndLiftAtTheCriticalGradient) {
     grad.push_back(-(nw * wyp - wy * wp) / (nw * wyy - wy * wy));  // -dp/dy
     sv_mid.push_back(sy / ns);
     z_mid.push_back(sz / ns);
-  }
+  });
   ASSERT_GT(times.size(), 10u);
   // the at-rest gradient (hydrostatic, as the discretisation has it) zeroes the interior piezometers
   double g0 = 0;

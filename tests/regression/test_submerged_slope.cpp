@@ -24,6 +24,7 @@
 #include "core/particles.hpp"
 #include "io/snapshot.hpp"
 #include "sim/run.hpp"
+#include "support/run_snapshots.hpp"
 
 namespace geosph {
 namespace {
@@ -68,18 +69,10 @@ SlopeRun run_slope(double angle_deg, const std::string& tag) {
   const RunResult r = run_case(c, opt);
   EXPECT_EQ(r.status, 0);
   SlopeRun out;
-  for (int k = 0;; ++k) {
-    char name[64];
-    std::snprintf(name, sizeof name, "/particles_%06d.h5", k);
-    SnapshotData s;
-    try {
-      s = read_snapshot(opt.out_dir + name);
-    } catch (const std::exception&) {
-      break;
-    }
+  for_each_run_snapshot(opt.out_dir, 0, [&](const SnapshotData& s) {
     out.t.push_back(s.time);
     out.u.push_back(middle_third_displacement(s, angle_deg * pi / 180));
-  }
+  });
   return out;
 }
 
