@@ -205,7 +205,7 @@ void write_xdmf(const std::string& path, const std::vector<XdmfEntry>& entries) 
     << "<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const auto& e : entries) {
     const std::size_t n = e.particles;
-    auto item = [&](const XdmfEntry::Shown& d) {
+    auto item = [&](const XdmfEntry::Dataset& d) {
       std::ostringstream s;
       s << "<DataItem Dimensions=\"" << n;
       if (d.cols > 1) s << " " << d.cols;

@@ -63,13 +63,13 @@ struct XdmfEntry {
   std::string file;  // relative to the xdmf
   double time;
   std::size_t particles;
-  struct Shown {
+  struct Dataset {
     std::string name;
     int cols;
     FieldIo::Shown shown;
     bool integer;
   };
-  std::vector<Shown> datasets;
+  std::vector<Dataset> datasets;
 };
 // The entry of snapshot s written to `file`.
 XdmfEntry xdmf_entry(const std::string& file, const SnapshotData& s);
