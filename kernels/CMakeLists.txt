@@ -10,6 +10,10 @@ add_library(geosph_kernels STATIC
   coupling/interaction.cpp
   integrate/predictor_corrector.cpp
   diagnostics/step_scan.cpp
-  diagnostics/probes.cpp)
+  diagnostics/probes.cpp
+  dem/grain_forces.cpp
+  dem/grain_integrate.cpp
+  dem/grain_table.cpp
+  dem/grain_probes.cpp)
 target_include_directories(geosph_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(geosph_kernels PUBLIC Kokkos::kokkos geosph_options)

@@ -3,7 +3,8 @@
 add_library(geosph_case STATIC
   case/expression.cpp
   case/section.cpp
-  case/case.cpp)
+  case/case.cpp
+  case/dem_case.cpp)
 target_include_directories(geosph_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(geosph_case PUBLIC geosph_options PRIVATE tomlplusplus::tomlplusplus)
 # Kokkos's nvcc_wrapper compiles every .cpp as CUDA (-x cu) unless told this one is host code.
@@ -17,6 +18,9 @@ add_library(geosph_core STATIC
   io/text_files.cpp
   io/snapshot.cpp
   sim/simulation.cpp
+  dem/dem_simulation.cpp
+  dem/contact_table.cpp
+  dem/packing.cpp
   sim/run.cpp
   sim/soil_report.cpp
   sim/sweep.cpp

@@ -7,6 +7,7 @@
 
 #include <toml++/toml.h>
 
+#include "case/dem_case.hpp"
 #include "case/expression.hpp"
 #include "case/resolved_case.hpp"
 #include "case/section.hpp"
@@ -123,12 +124,12 @@ void read_soil(Section& m, Case& c, SoilSpec& s) {
 void read_materials(Section& root, Case& c) {
   Section mats = root.table("materials");
   const std::vector<std::string> names = mats.subtable_names();
-  const std::string known = "known: tait, drucker_prager, wall";
+  const std::string known = "known: tait, drucker_prager, wall, grain";
   std::vector<std::string> fluid_names;  // pass 1: walls may name any fluid
   for (const auto& name : names) {
     const std::string model = mats.peek_text(name, "model");
     if (model == "tait") fluid_names.push_back(name);
-    else if (model != "wall" && model != "drucker_prager") {
+    else if (model != "wall" && model != "drucker_prager" && model != "grain") {
       Section m = mats.table(name);
       m.text("model");  // missing or not a string: says so
       m.fail("model", "unknown model '" + model + "' (" + known + ")");
@@ -154,6 +155,8 @@ void read_materials(Section& root, Case& c) {
       s.name = name;
       read_soil(m, c, s);
       c.soils.push_back(s);
+    } else if (model == "grain") {
+      read_grain_material(m, c, name);
     } else if (model == "wall") {
       WallSpec w;
       w.name = name;
@@ -190,8 +193,8 @@ void read_materials(Section& root, Case& c) {
     m.finish();
   }
   mats.finish();
-  if (c.fluids.empty() && c.soils.empty())
-    mats.fail_section("needs at least one material with model = \"tait\" or \"drucker_prager\"");
+  if (c.fluids.empty() && c.soils.empty() && c.dem.materials.empty())
+    mats.fail_section("needs at least one material with model = \"tait\", \"drucker_prager\" or \"grain\"");
 }
 
 int material_index(Section& s, const Case& c, const std::string& kind) {
@@ -217,9 +220,19 @@ void read_geometry(Section& root, Case& c) {
     RegionSpec s;
     s.name = name;
     s.type = r.text("type");
+    if (s.type == "plane") {  // an analytic wall of the grains
+      read_grain_wall(r, c, name);
+      r.finish();
+      continue;
+    }
     const std::string kind = r.text("kind", s.type == "tank" ? "wall" : "fluid");
+    if (kind == "grains") {
+      read_grain_region(r, c, name);
+      r.finish();
+      continue;
+    }
     if (kind != "fluid" && kind != "wall" && kind != "soil")
-      r.fail("kind", "must be \"fluid\", \"soil\" or \"wall\"");
+      r.fail("kind", "must be \"fluid\", \"soil\", \"wall\" or \"grains\"");
     s.is_wall = (kind == "wall");
     s.is_soil = (kind == "soil");
     s.material = material_index(r, c, kind);
@@ -240,7 +253,7 @@ void read_geometry(Section& root, Case& c) {
       if (s.points.size() < 3) r.fail("points", "a polygon needs at least 3 points");
       if (r.has("origin")) s.origin = r.numbers("origin", 2);
     } else {
-      r.fail("type", "unknown region type '" + s.type + "' (known: box, polygon, tank)");
+      r.fail("type", "unknown region type '" + s.type + "' (known: box, polygon, tank, plane)");
     }
     if (!s.is_wall && !s.is_soil) s.hydrostatic = r.boolean("hydrostatic", true);
     c.regions.push_back(s);
@@ -249,7 +262,7 @@ void read_geometry(Section& root, Case& c) {
   g.finish();
   bool fluid = false;
   for (const auto& r : c.regions) fluid = fluid || !r.is_wall;
-  if (!fluid) g.fail_section("defines no fluid or soil region");
+  if (!fluid && c.dem.regions.empty()) g.fail_section("defines no fluid, soil or grain region");
 }
 
 void read_probes(Section& root, Case& c) {
@@ -261,8 +274,13 @@ void read_probes(Section& root, Case& c) {
     s.name = name;
     const std::string type = p.text("type");
     auto of_kind = [&]() {
-      const std::string k = p.text("kind", "fluid");
-      if (k != "fluid" && k != "soil") p.fail("kind", "must be \"fluid\" or \"soil\"");
+      const std::string k = p.text("kind", c.dem.active ? "grains" : "fluid");
+      if (k == "grains" && type == "kinetic_energy" && c.dem.active) {
+        s.grains = true;
+        return false;
+      }
+      if (k != "fluid" && k != "soil") p.fail("kind", "must be \"fluid\" or \"soil\" (\"grains\" for kinetic_energy)");
+      if (c.dem.active) p.fail("type", "'" + type + "' probes SPH particles, and the case holds grains");
       if (k == "soil" && c.soils.empty()) p.fail("kind", "the case has no soil material");
       return k == "soil";
     };
@@ -319,9 +337,11 @@ void read_probes(Section& root, Case& c) {
     } else if (type == "volume") {
       s.type = ProbeType::Volume;
       s.soil = of_kind();
-    } else {
+    } else if (!read_grain_probe(p, type, c, s)) {
       p.fail("type", "unknown probe type '" + type +
-                         "' (known: pressure, stress, surface, gauge, front, kinetic_energy, volume)");
+                         "' (known: pressure, stress, surface, gauge, front, kinetic_energy, volume; for "
+                         "grains kinetic_energy, rotational_energy, contacts, wall_contacts, coordination, "
+                         "unbalanced_force)");
     }
     s.extremes = p.boolean("extremes", false);
     s.has_reference = p.has("reference");
@@ -562,6 +582,7 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   }
   read_materials(root, c);
   read_geometry(root, c);
+  read_dem(root, c);
   read_motions(root, c);
   read_coupling(root, c);
   read_probes(root, c);

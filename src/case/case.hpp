@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "case/dem_spec.hpp"
+
 namespace geosph {
 
 struct ResolvedTable;  // toml++ behind it (case/case.cpp); see case/resolved_case.hpp
@@ -81,7 +83,9 @@ struct RegionSpec {
   bool hydrostatic = true; // fluid: initial density from the hydrostatic pressure
 };
 
-enum class ProbeType { Pressure, Stress, Surface, Gauge, Front, KineticEnergy, Volume };
+enum class ProbeType { Pressure, Stress, Surface, Gauge, Front, KineticEnergy, Volume,
+                       // grains
+                       RotationalEnergy, Contacts, WallContacts, Coordination, UnbalancedForce };
 
 struct ProbeSpec {
   std::string name;
@@ -95,6 +99,8 @@ struct ProbeSpec {
   bool has_reference = false; // `reference`: the exact or measured value the sweep's error is against
   double reference = 0;
   bool soil = false;          // front, kinetic_energy, volume: of the soil (else the fluid)
+  bool grains = false;        // kinetic_energy of the grains
+  bool rattlers = true;       // coordination: count grains with fewer than 2 contacts too
   int axis = 0;               // front: which coordinate
   double min_fill = 0;        // front of soil: only particles whose kernel is this full (0 = all)
   double min_thickness = 0;   // front of soil: where the deposit is this thick (m; 0 = not used),
@@ -153,6 +159,7 @@ struct Case {
   std::vector<ProbeSpec> probes;
   std::vector<MotionSpec> motions;
   CouplingSpec coupling;
+  DemSpec dem;  // grains ([materials] model = "grain", [geometry] kind = "grains", [contacts], [dem])
   // [initial_stress] (soil)
   InitialStress initial_stress = InitialStress::Geostatic;
   double ramp_time = 0;      // gravity_ramp: gravity grows linearly over this time

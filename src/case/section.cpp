@@ -150,8 +150,8 @@ std::vector<double> Section::numbers(const std::string& key, int size) {
   const toml::node* n = node(get(key));
   if (!n) fail(key, "is missing (required)");
   const toml::array* a = n->as_array();
-  if (!a || int(a->size()) != size)
-    fail(key, "must be an array of " + std::to_string(size) + " numbers");
+  if (!a || (size >= 0 && int(a->size()) != size))
+    fail(key, size >= 0 ? "must be an array of " + std::to_string(size) + " numbers" : std::string("must be an array of numbers"));
   std::vector<double> v;
   toml::array echo;
   for (const auto& e : *a) {

@@ -34,7 +34,7 @@ class Section {
   bool boolean(const std::string& key, bool fallback);
   std::string text(const std::string& key);
   std::string text(const std::string& key, const std::string& fallback);
-  std::vector<double> numbers(const std::string& key, int size);
+  std::vector<double> numbers(const std::string& key, int size);  // size -1: any length
   std::vector<double> numbers(const std::string& key, int size, const std::vector<double>& fallback);
   std::vector<bool> booleans(const std::string& key, int size, const std::vector<bool>& fallback);
   std::vector<std::array<double, 2>> points(const std::string& key);

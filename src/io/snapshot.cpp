@@ -163,7 +163,7 @@ SnapshotData read_snapshot(const std::string& path) {
   H5Fclose(file);
   // every dataset one row per particle
   const SnapshotField* mass = s.find("mass");
-  ok = ok && mass && s.find("position") && s.find("kind");
+  ok = ok && mass && s.find("position") && (s.find("kind") || s.has_grains());
   for (const auto& f : s.fields)
     ok = ok && (f.integer ? f.ints.size() : f.real.size()) == s.size() * std::size_t(f.cols);
   if (!ok)

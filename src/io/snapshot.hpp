@@ -48,6 +48,7 @@ struct SnapshotData {
   std::size_t size() const { return m().size(); }
   bool has_soil() const { return find("stress") != nullptr; }
   bool has_porosity() const { return find("porosity") != nullptr; }
+  bool has_grains() const { return find("radius") != nullptr; }  // DEM grains, not SPH particles
 };
 
 // Writes atomically (temporary name, then rename). Throws RunError on failure.

@@ -18,6 +18,7 @@
 #include "geosph_version.hpp"
 #include "io/snapshot.hpp"
 #include "io/text_files.hpp"
+#include "dem/dem_simulation.hpp"
 #include "sim/simulation.hpp"
 #include "sim/soil_report.hpp"
 #include "util/error.hpp"
@@ -78,7 +79,11 @@ std::vector<std::vector<double>> earlier_probes(const std::string& path, std::si
   return rows;
 }
 
-template <int D>
+template <class Sim>
+constexpr bool is_sph = !std::is_same<Sim, DemSimulation<2>>::value && !std::is_same<Sim, DemSimulation<3>>::value;
+
+// The run loop of either simulation: Simulation<D> (SPH) or DemSimulation<D> (grains).
+template <int D, class Sim>
 RunResult run_dim(const Case& c, const RunOptions& opt) {
   RunResult r;
   std::error_code ec;
@@ -86,12 +91,14 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
   if (ec) throw InputError(opt.out_dir + ": cannot create the output folder (" + ec.message() + ")");
   const fs::path out(opt.out_dir);
 
-  Simulation<D> sim(c);
+  Sim sim(c);
   for (const auto& p : c.probes) r.probe_names.push_back(p.name);
   r.particles = sim.particles();
-  r.walls = sim.walls();
-  r.soil = sim.soil();
-  r.fluid = sim.fluid();
+  if constexpr (is_sph<Sim>) {
+    r.walls = sim.walls();
+    r.soil = sim.soil();
+    r.fluid = sim.fluid();
+  }
 
   std::vector<XdmfEntry> index;
   int next_index = 0;
@@ -123,15 +130,22 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
   // The resolved case, with what was derived and what built it.
   {
     DerivedValues d;
-    d.add("smoothing_length", sim.smoothing_length());
-    d.add("sound_speed", sim.fluid_sound_speeds());
-    if (!c.soils.empty()) {
-      d.add("soil_p_wave_speed", sim.soil_wave_speeds());
-      d.add("soil_particles", (long long)sim.soil());
+    if constexpr (is_sph<Sim>) {
+      d.add("smoothing_length", sim.smoothing_length());
+      d.add("sound_speed", sim.fluid_sound_speeds());
+      if (!c.soils.empty()) {
+        d.add("soil_p_wave_speed", sim.soil_wave_speeds());
+        d.add("soil_particles", (long long)sim.soil());
+      }
+      d.add("particles", (long long)sim.particles());
+      d.add("wall_particles", (long long)sim.walls());
+      d.add("fluid_particles", (long long)sim.fluid());
+    } else {
+      d.add("grains", (long long)sim.particles());
+      d.add("time_step", sim.time_step());
+      d.add("rayleigh_time", sim.critical_time());
+      d.add("skin", sim.skin());
     }
-    d.add("particles", (long long)sim.particles());
-    d.add("wall_particles", (long long)sim.walls());
-    d.add("fluid_particles", (long long)sim.fluid());
     d.add("version", std::string(GEOSPH_VERSION));
     d.add("backend", backend_name());
     d.add("precision", std::string(GEOSPH_PRECISION));
@@ -142,7 +156,7 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
     const std::string name = snapshot_name(next_index);
     const SnapshotData data = sim.capture(next_index);
     write_snapshot((out / name).string(), data);
-    if (sim.soil() > 0 && r.first_failure_angle_deg < 0) {
+    if (r.soil > 0 && r.first_failure_angle_deg < 0) {
       const SoilReport rep = soil_report(c, data);
       if (rep.has_failure_surface) {
         r.first_failure_angle_deg = rep.failure_angle_deg;
@@ -170,11 +184,18 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
   double next_output = next_index * c.output_every;
   double next_probe = (std::floor(sim.time() / c.probe_every + 1e-9) + 1) * c.probe_every;
 
-  if (!opt.quiet)
-    std::cerr << "geosph: " << c.file << ": " << D << "D, " << sim.particles() << " particles (wall "
-              << sim.walls() << ", soil " << sim.soil() << ", fluid " << sim.fluid() << "), h = " << sim.smoothing_length()
-              << " m, c0 = " << sim.sound_speed() << " m/s, " << backend_threads() << " "
-              << backend_name() << " thread(s); output in " << opt.out_dir << "\n";
+  if (!opt.quiet) {
+    if constexpr (is_sph<Sim>)
+      std::cerr << "geosph: " << c.file << ": " << D << "D, " << sim.particles() << " particles (wall "
+                << sim.walls() << ", soil " << sim.soil() << ", fluid " << sim.fluid() << "), h = " << sim.smoothing_length()
+                << " m, c0 = " << sim.sound_speed() << " m/s, " << backend_threads() << " "
+                << backend_name() << " thread(s); output in " << opt.out_dir << "\n";
+    else
+      std::cerr << "geosph: " << c.file << ": " << D << "D, " << sim.particles() << " grains, dt = "
+                << sim.time_step() << " s (" << sim.time_step() / sim.critical_time()
+                << " x the Rayleigh time), skin " << sim.skin() << " m, " << backend_threads() << " "
+                << backend_name() << " thread(s); output in " << opt.out_dir << "\n";
+  }
   const bool tty = !opt.quiet && ::isatty(2);
   const double t_start = sim.time();
   const long step_start = sim.step();
@@ -191,7 +212,7 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
       write_file_atomically((out / "probes.csv").string(), probes_csv(r));
       throw RunError(std::string(e.what()) + "\nLast good snapshot: " + r.last_snapshot);
     }
-    for (const EscapedParticle& e : sim.take_escaped()) {
+    if constexpr (is_sph<Sim>) for (const EscapedParticle& e : sim.take_escaped()) {
       if (opt.quiet) continue;
       std::ostringstream l;
       l << (tty ? "\r\033[K" : "") << "geosph: t = " << e.time << " s: a "
@@ -241,7 +262,7 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
     if (r.last_snapshot.empty() || index.empty() || index.back().time != sim.time()) write_snap();
   }
   write_file_atomically((out / "probes.csv").string(), probes_csv(r));
-  if (sim.soil() > 0) {
+  if (r.soil > 0) {
     const SoilReport rep = soil_report(c, sim.capture(0));
     write_file_atomically((out / "profile.csv").string(), rep.profile_csv);
     r.failure_angle_deg = rep.has_failure_surface ? rep.failure_angle_deg : -1;
@@ -276,15 +297,20 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
   j << std::setprecision(10) << "{\n"
     << "  \"case\": \"" << json_escape(c.file) << "\",\n"
     << "  \"status\": \"" << (r.status ? "interrupted" : "finished") << "\",\n"
-    << "  \"particles\": " << sim.particles() << ",\n"
-    << "  \"particles_by_kind\": {\"wall\": " << sim.walls() << ", \"soil\": " << sim.soil()
-    << ", \"fluid\": " << sim.fluid() << "},\n"
-    << "  \"escaped\": {\"soil\": " << sim.escaped_soil() << ", \"fluid\": " << sim.escaped_fluid() << "},\n"
-    << "  \"steps\": " << r.steps << ",\n"
+    << "  \"particles\": " << sim.particles() << ",\n";
+  if constexpr (is_sph<Sim>)
+    j << "  \"particles_by_kind\": {\"wall\": " << sim.walls() << ", \"soil\": " << sim.soil()
+      << ", \"fluid\": " << sim.fluid() << "},\n"
+      << "  \"escaped\": {\"soil\": " << sim.escaped_soil() << ", \"fluid\": " << sim.escaped_fluid() << "},\n";
+  else
+    j << "  \"grains\": " << sim.particles() << ",\n"
+      << "  \"time_step\": " << sim.time_step() << ",\n"
+      << "  \"neighbour_table_builds\": " << sim.table_builds() << ",\n";
+  j << "  \"steps\": " << r.steps << ",\n"
     << "  \"time\": " << r.time << ",\n"
     << "  \"wall_seconds\": " << r.wall_seconds << ",\n"
     << "  \"particle_steps_per_second\": " << r.particle_steps_per_second << ",\n";
-  if (sim.soil() > 0) {
+  if (r.soil > 0) {
     j << "  \"failure_angle_deg\": " << r.failure_angle_deg << ",\n"
       << "  \"first_failure_angle_deg\": " << r.first_failure_angle_deg << ",\n"
       << "  \"first_failure_time\": " << r.first_failure_time << ",\n";
@@ -334,6 +360,28 @@ std::string check_dim(const Case& c) {
   return o.str();
 }
 
+template <int D>
+std::string check_dem(const Case& c) {
+  DemSimulation<D> sim(c);
+  sim.initialise();
+  const double dt = sim.next_dt();
+  const double steps = std::ceil(c.t_end / dt);
+  sim.advance(dt);
+  const int timed = 20;
+  const auto t0 = Clock::now();
+  for (int k = 0; k < timed; ++k) sim.advance(dt);
+  const double per_step = seconds_since(t0) / timed;
+  std::ostringstream o;
+  o << c.file << ": " << D << "D, " << sim.particles() << " grains\n"
+    << "time step: " << std::scientific << std::setprecision(3) << dt << " s (" << std::defaultfloat
+    << dt / sim.critical_time() << " x the Rayleigh time " << sim.critical_time() << " s), skin "
+    << sim.skin() << " m\n"
+    << "estimated cost: about " << steps << " steps, " << std::setprecision(3) << steps * sim.particles()
+    << " particle-steps, roughly " << format_seconds(steps * per_step) << " on " << backend_threads() << " "
+    << backend_name() << " thread(s) (from " << timed << " timed steps)\n";
+  return o.str();
+}
+
 }  // namespace
 
 std::string backend_name() { return Kokkos::DefaultExecutionSpace::name(); }
@@ -346,9 +394,13 @@ void install_stop_handlers() {
 }
 
 RunResult run_case(const Case& c, const RunOptions& opt) {
-  return c.dimension == 2 ? run_dim<2>(c, opt) : run_dim<3>(c, opt);
+  if (c.dem.active) return c.dimension == 2 ? run_dim<2, DemSimulation<2>>(c, opt) : run_dim<3, DemSimulation<3>>(c, opt);
+  return c.dimension == 2 ? run_dim<2, Simulation<2>>(c, opt) : run_dim<3, Simulation<3>>(c, opt);
 }
 
-std::string check_case(const Case& c) { return c.dimension == 2 ? check_dim<2>(c) : check_dim<3>(c); }
+std::string check_case(const Case& c) {
+  if (c.dem.active) return c.dimension == 2 ? check_dem<2>(c) : check_dem<3>(c);
+  return c.dimension == 2 ? check_dim<2>(c) : check_dim<3>(c);
+}
 
 }  // namespace geosph

@@ -622,6 +622,7 @@ std::vector<double> Simulation<D>::probe_values() {
         out.push_back(double(z) - pr.still_level);
         break;
       }
+      default: out.push_back(0.0); break;  // grain probes: the parser keeps them out of SPH cases
     }
   }
   return out;

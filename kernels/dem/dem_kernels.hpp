@@ -1,0 +1,56 @@
+// Launchers of the grain kernels (dem/*.cpp, instantiated for 2D and 3D). One step, velocity
+// Verlet with rotation (as LIGGGHTS's nve/sphere):
+//   kick_drift:  v += dt/2 F/m, w += dt/2 T/I, x += dt v, wrapped on periodic axes (returns the largest move since the
+//                neighbour table was built, squared; grains gone bad make it `bad_move`)
+//   [build_grain_table when a grain moved more than half the skin]
+//   grain_forces: contacts with grains and walls, gravity, local damping -> f, tq
+//   kick:        v += dt/2 F/m, w += dt/2 T/I
+#pragma once
+#include "core/real.hpp"
+#include "dem/dem_params.hpp"
+#include "dem/grains.hpp"
+#include "neighbour/cell_grid.hpp"
+
+namespace geosph {
+
+// A grain that is not finite or outside the domain on a closed axis reports this move.
+constexpr Real bad_move = Real(1e30);
+
+template <int D>
+Real kick_drift(const Grains<D>& G, const DemParams& p, double dt);
+template <int D>
+void kick(const Grains<D>& G, double dt);
+template <int D>
+void grain_forces(const Grains<D>& G, const DemParams& p, double dt);
+
+// Neighbour table: every grain within r_i + r_j + skin, sorted by id, history carried over from
+// the previous table by partner id (old_* are scratch of the same shape). Returns the most
+// entries any grain needed; more than G.slots means the table overflowed (nothing is written then
+// beyond the slots, and the caller stops the run). Sets x_ref = x.
+struct GrainTableScratch {
+  Kokkos::View<int**> nbr_id;
+  Kokkos::View<Real**> hist_t, hist_r;
+  Kokkos::View<int*> nn;
+};
+template <int D>
+int build_grain_table(Grains<D>& G, CellGrid<D>& grid, GrainTableScratch& old, Real skin);
+
+// Index of the first grain whose state is bad (not finite or out of the domain), -1 if none.
+template <int D>
+int first_bad_grain(const Grains<D>& G, const DemParams& p);
+
+// Probes (reductions over the grains).
+struct GrainTotals {
+  double kinetic = 0;      // translational, sum 1/2 m v^2
+  double rotational = 0;   // sum 1/2 I w^2
+  double contacts = 0;     // grain-grain pairs in contact
+  double wall_contacts = 0;
+  double no_contact = 0;   // grains touching nothing (walls count), and touching one thing:
+  double one_contact = 0;  //   the rattlers of the mechanical coordination number
+  double net_force = 0;    // sum over grains of |f| (contacts, walls and gravity)
+  double contact_force = 0;  // sum over grain contacts of the elastic normal force, walls included
+};
+template <int D>
+GrainTotals grain_totals(const Grains<D>& G, const DemParams& p);
+
+}  // namespace geosph

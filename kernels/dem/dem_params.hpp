@@ -1,0 +1,38 @@
+// What the grain kernels read besides the grains: contact-law tables, walls, gravity, the
+// periodic box and the local damping. Filled on the host once (src/dem/), Views on device.
+#pragma once
+#include <Kokkos_Core.hpp>
+
+#include "core/real.hpp"
+#include "dem/contact_law.hpp"
+#include "dem/vec3.hpp"
+
+namespace geosph {
+
+struct DemParams {
+  Kokkos::View<ContactLaw*> laws;       // grain-grain law of materials (p, q): laws(p * materials + q)
+  Kokkos::View<ContactLaw*> wall_laws;  // wall k with grain material p: wall_laws(k * materials + p)
+  Kokkos::View<WallPlane*> walls;
+  int materials = 0;
+  int n_walls = 0;
+  Real gravity[3] = {0, 0, 0};
+  Real lo[3] = {0, 0, 0};      // domain lower corner
+  Real length[3] = {0, 0, 0};  // domain edge lengths (minimum image on periodic axes)
+  int periodic[3] = {0, 0, 0};
+  Real local_damping = 0;      // Cundall's non-viscous damping coefficient (0: off)
+  Real time = 0;               // walls stand at p + u time
+
+  KOKKOS_INLINE_FUNCTION Vec3 wall_point(const WallPlane& w) const {
+    return vec3(w.p[0] + w.u[0] * time, w.p[1] + w.u[1] * time, w.p[2] + w.u[2] * time);
+  }
+
+  KOKKOS_INLINE_FUNCTION void minimum_image(Vec3& d, int dim) const {
+    for (int a = 0; a < dim; ++a) {
+      if (!periodic[a]) continue;
+      if (d[a] > Real(0.5) * length[a]) d[a] -= length[a];
+      else if (d[a] < Real(-0.5) * length[a]) d[a] += length[a];
+    }
+  }
+};
+
+}  // namespace geosph
