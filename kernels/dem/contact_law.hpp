@@ -20,11 +20,13 @@ struct ContactLaw {
   RollingModel rolling = RollingModel::None;
   Real E_star = 0;   // Hertz: 1/E* = sum (1 - nu^2) / E
   Real G_star = 0;   // Mindlin: 1/G* = sum 2 (2 - nu)(1 + nu) / E
-  Real kn = 0, kt = 0;  // linear springs (N/m)
+  Real kn = 0;       // linear normal spring (N/m)
   // Damping ratios from the restitution coefficient (normal, tangential): the dashpot is
   // 2 sqrt(5/6) beta sqrt(S m*) for Hertz (S the tangent stiffness; Tsuji et al. 1992, exact for
   // Hertz as Antypov & Elliott 2011 show) and 2 beta sqrt(k m*) for linear springs.
   Real beta_n = 0, beta_t = 0;
+  Real kt_over_S = 0;       // tangential over normal tangent stiffness: 4 G*/E* (Mindlin), kt/kn (linear)
+  Real sqrt_kt_over_S = 0;  // its square root (the tangential dashpot from the normal one's sqrt(S m))
   Real mu = 0;       // Coulomb friction coefficient
   Real mu_r = 0;     // rolling friction: the moment is capped at mu_r R* F_n (dimensionless)
   Real eta_r = 0;    // EPSD viscous damping ratio

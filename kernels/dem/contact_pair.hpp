@@ -23,17 +23,18 @@ struct PairForces {
   Real Fn;        // normal force (for probes and the force network)
 };
 
-// R, m, Ir: effective radius, mass and rolling inertia of the pair. xi and Mr: the contact's
-// tangential displacement and rolling moment, updated in place.
-KOKKOS_INLINE_FUNCTION PairForces contact_pair(const ContactLaw& law, const Vec3& n, Real delta,
-                                               Real la, Real lb, Real R, Real m, Real Ir,
+// R, m: effective radius and mass of the pair; Ia, Ib: the bodies' moments of inertia about their
+// contact points (the rolling inertia is their harmonic sum; Ib = 0 for a wall). xi and Mr: the
+// contact's tangential displacement and rolling moment, updated in place.
+KOKKOS_FORCEINLINE_FUNCTION PairForces contact_pair(const ContactLaw& law, const Vec3& n, Real delta,
+                                               Real la, Real lb, Real R, Real m, Real Ia, Real Ib,
                                                const PairBody& a, const PairBody& b, Vec3& xi,
                                                Vec3& Mr, Real dt) {
   const Vec3 v_ab = a.v - b.v + cross(a.w, la * n) + cross(b.w, lb * n);
   const Real vn = dot(v_ab, n);
   const Vec3 vt = v_ab - vn * n;
   const NormalForce N = normal_force(law, delta, vn, R, m);
-  const Vec3 Ft = tangential_force(law, xi, n, vt, N.F, N.root, m, dt);
+  const Vec3 Ft = tangential_force(law, xi, n, vt, N, dt);
   PairForces r;
   r.Fn = N.F;
   r.F_a = Ft - N.F * n;
@@ -42,6 +43,7 @@ KOKKOS_INLINE_FUNCTION PairForces contact_pair(const ContactLaw& law, const Vec3
   if (law.rolling != RollingModel::None) {
     const Vec3 w_rel = a.w - b.w;
     const Vec3 w_roll = w_rel - dot(w_rel, n) * n;
+    const Real Ir = Ib > Real(0) ? Ia * Ib / (Ia + Ib) : Ia;
     const Vec3 M = rolling_moment(law, Mr, n, w_roll, N.F, N.S, R, Ir, dt);
     r.T_a += M;
     r.T_b -= M;

@@ -34,6 +34,10 @@ struct GrainTableScratch {
 };
 template <int D>
 int build_grain_table(Grains<D>& G, CellGrid<D>& grid, GrainTableScratch& old, Real skin);
+// first_upper, pair_start and pair_of (the pair-buffer entry of every slot) after a build or a
+// restore; grows the pair buffers when the table holds more pairs than they do.
+template <int D>
+void link_partner_slots(Grains<D>& G);
 
 // Index of the first grain whose state is bad (not finite or out of the domain), -1 if none.
 template <int D>

@@ -1,7 +1,10 @@
-// The contact-force gather: each grain sums its contacts with grains (its neighbour table) and
-// walls, plus gravity, and writes only itself. A pair is evaluated by both of its grains, each in
-// the pair's canonical order (lower id as body a), so forces are equal and opposite to the bit
-// and the two history copies stay identical; no atomics, the same on any thread count.
+// Contact forces in two passes, both gathers (each thread writes only its own grain's rows):
+//   contact_pairs: each pair is evaluated once, by its lower-id grain, which updates the pair's
+//     history in its row and writes the force and both torques into the pair's slot;
+//   grain_sums: each grain sums its pairs' entries (through pair_of) in id order, then walls and
+//     gravity.
+// No atomics; the order of every sum is fixed by the ids, so any thread count gives the same bits.
+// (Evaluating each pair from both sides in one pass instead ran 1.6x slower: bench/README.md.)
 #include "dem/contact_pair.hpp"
 #include "dem/dem_kernels.hpp"
 
@@ -10,84 +13,103 @@ namespace geosph {
 namespace {
 
 template <int D>
-struct GrainForceGather {
+struct ContactPairs {
   Grains<D> G;
   DemParams p;
   Real dt;
 
   KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    constexpr int W = Grains<D>::W;
+    const int nn = G.nn(i), idi = G.id(i);
+    int s = G.first_upper(i);  // rows are sorted: partners below i come first
+    if (s == nn) return;
+    (void)idi;
     const Vec3 xi = load3<D>(G.x, i);
     const PairBody bi{load3<D>(G.v, i), load_spin<D>(G.w, i)};
-    const Real ri = G.radius(i), mi = G.m(i), Ii = G.inertia(i) + G.m(i) * ri * ri;
-    const int idi = G.id(i), mati = G.mat(i);
-    Vec3 F = vec3(mi * p.gravity[0], mi * p.gravity[1], mi * p.gravity[2]);
-    Vec3 T = Vec3::zero();
-    const int nn = G.nn(i);
-    for (int s = 0; s < nn; ++s) {
+    const Real ri = G.radius(i), mi = G.m(i), Ii = G.inertia(i) + mi * ri * ri;
+    const int mati = G.mat(i);
+    for (; s < nn; ++s) {
       const int j = G.nbr(i, s);
       Vec3 d = load3<D>(G.x, j) - xi;  // i -> j
       p.minimum_image(d, D);
       const Real rj = G.radius(j);
-      const Real dist2 = dot(d, d);
-      const Real reach = ri + rj;
+      const Real dist2 = dot(d, d), reach = ri + rj;
+      const int pe = G.pair_of(i, s);
+      const ContactLaw& law = p.laws(mati * p.materials + G.mat(j));
+      const bool rolls = law.rolling != RollingModel::None;
       Vec3 xi_h = load3<D>(G.hist_t, i, s * D);
-      Vec3 Mr_h = load_spin<D>(G.hist_r, i, s * Grains<D>::W);
-      if (dist2 >= reach * reach) {  // not touching: the contact's history is forgotten
-        if (dot(xi_h, xi_h) + dot(Mr_h, Mr_h) > Real(0)) {
-          store3<D>(G.hist_t, i, Vec3::zero(), s * D);
-          store_spin<D>(G.hist_r, i, Vec3::zero(), s * Grains<D>::W);
-        }
+      Vec3 Mr_h = rolls ? load_spin<D>(G.hist_r, i, s * W) : Vec3::zero();
+      if (dist2 >= reach * reach) {  // not touching: no force, the contact's history is forgotten
+        store3<D>(G.pair_f, pe, Vec3::zero());
+        store_spin<D>(G.pair_ta, pe, Vec3::zero());
+        store_spin<D>(G.pair_tb, pe, Vec3::zero());
+        if (dot(xi_h, xi_h) > Real(0)) store3<D>(G.hist_t, i, Vec3::zero(), s * D);
+        if (rolls && dot(Mr_h, Mr_h) > Real(0)) store_spin<D>(G.hist_r, i, Vec3::zero(), s * W);
         continue;
       }
-      const Real dist = math::sqrt(dist2);
-      const Real delta = reach - dist;
-      const bool i_first = idi < G.nbr_id(i, s);
-      // canonical order: a is the lower id; n points from a to b
-      const Vec3 n_ij = (Real(1) / dist) * d;
-      const Vec3 n = i_first ? n_ij : (Real(-1)) * n_ij;
+      const Real dist = math::sqrt(dist2), delta = reach - dist;
+      const Vec3 n = (Real(1) / dist) * d;
       const PairBody bj{load3<D>(G.v, j), load_spin<D>(G.w, j)};
-      const Real mj = G.m(j);
-      const Real ra = i_first ? ri : rj, rb = i_first ? rj : ri;
-      const Real ma = i_first ? mi : mj, mb = i_first ? mj : mi;
-      const Real Ij = G.inertia(j) + mj * rj * rj;
-      const Real Ia = i_first ? Ii : Ij, Ib = i_first ? Ij : Ii;
-      const int matj = G.mat(j);
-      const ContactLaw law = p.laws(i_first ? mati * p.materials + matj : matj * p.materials + mati);
-      const Real R = ra * rb / (ra + rb);
-      const Real m = ma * mb / (ma + mb);
-      const Real Ir = Ia * Ib / (Ia + Ib);
-      const PairForces c = contact_pair(law, n, delta, ra - Real(0.5) * delta, rb - Real(0.5) * delta,
-                                        R, m, Ir, i_first ? bi : bj, i_first ? bj : bi, xi_h, Mr_h, dt);
+      const Real mj = G.m(j), Ij = G.inertia(j) + mj * rj * rj;
+      const PairForces c = contact_pair(law, n, delta, ri - Real(0.5) * delta, rj - Real(0.5) * delta,
+                                        ri * rj / reach, mi * mj / (mi + mj), Ii, Ij, bi, bj,
+                                        xi_h, Mr_h, dt);
       store3<D>(G.hist_t, i, xi_h, s * D);
-      store_spin<D>(G.hist_r, i, Mr_h, s * Grains<D>::W);
-      if (i_first) {
-        F += c.F_a;
-        T += c.T_a;
-      } else {
-        F -= c.F_a;
-        T += c.T_b;
-      }
+      if (rolls) store_spin<D>(G.hist_r, i, Mr_h, s * W);
+      store3<D>(G.pair_f, pe, c.F_a);
+      store_spin<D>(G.pair_ta, pe, c.T_a);
+      store_spin<D>(G.pair_tb, pe, c.T_b);
     }
+  }
+};
+
+template <int D>
+struct GrainSums {
+  Grains<D> G;
+  DemParams p;
+  Real dt;
+
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    constexpr int W = Grains<D>::W;
+    const Real mi = G.m(i), ri = G.radius(i);
+    Vec3 F = vec3(mi * p.gravity[0], mi * p.gravity[1], mi * p.gravity[2]);
+    Vec3 T = Vec3::zero();
+    const int nn = G.nn(i), idi = G.id(i);
+    const int up = G.first_upper(i);
+    for (int s = 0; s < up; ++s) {  // partners of lower id evaluated the pair
+      const int pe = G.pair_of(i, s);
+      F -= load3<D>(G.pair_f, pe);
+      T += load_spin<D>(G.pair_tb, pe);
+    }
+    for (int s = up; s < nn; ++s) {
+      const int pe = G.pair_of(i, s);
+      F += load3<D>(G.pair_f, pe);
+      T += load_spin<D>(G.pair_ta, pe);
+    }
+    (void)idi;
+    const Vec3 xi = load3<D>(G.x, i);
+    const PairBody bi{load3<D>(G.v, i), load_spin<D>(G.w, i)};
+    const Real Ii = G.inertia(i) + mi * ri * ri;
     for (int k = 0; k < p.n_walls; ++k) {
       const WallPlane& w = p.walls(k);
       const Vec3 nw = vec3(w.n[0], w.n[1], w.n[2]);
       const Real gap = dot(xi - p.wall_point(w), nw);
       Vec3 xi_h = load3<D>(G.wall_t, i, k * D);
-      Vec3 Mr_h = load_spin<D>(G.wall_r, i, k * Grains<D>::W);
+      Vec3 Mr_h = load_spin<D>(G.wall_r, i, k * W);
       if (gap >= ri) {
         if (dot(xi_h, xi_h) + dot(Mr_h, Mr_h) > Real(0)) {
           store3<D>(G.wall_t, i, Vec3::zero(), k * D);
-          store_spin<D>(G.wall_r, i, Vec3::zero(), k * Grains<D>::W);
+          store_spin<D>(G.wall_r, i, Vec3::zero(), k * W);
         }
         continue;
       }
       const Real delta = ri - gap;
       const PairBody bw{vec3(w.u[0], w.u[1], w.u[2]), Vec3::zero()};
-      const ContactLaw law = p.wall_laws(k * p.materials + mati);
+      const ContactLaw& law = p.wall_laws(k * p.materials + G.mat(i));
       const PairForces c = contact_pair(law, (Real(-1)) * nw, delta, ri - delta, Real(0), ri, mi, Ii,
-                                        bi, bw, xi_h, Mr_h, dt);
+                                        Real(0), bi, bw, xi_h, Mr_h, dt);
       store3<D>(G.wall_t, i, xi_h, k * D);
-      store_spin<D>(G.wall_r, i, Mr_h, k * Grains<D>::W);
+      store_spin<D>(G.wall_r, i, Mr_h, k * W);
       F += c.F_a;
       T += c.T_a;
     }
@@ -107,11 +129,60 @@ struct GrainForceGather {
 template <int D>
 void grain_forces(const Grains<D>& G, const DemParams& p, double dt) {
   if (G.n == 0) return;
-  Kokkos::parallel_for("geosph::dem::grain_forces", Kokkos::RangePolicy<>(0, G.n),
-                       GrainForceGather<D>{G, p, Real(dt)});
+  Kokkos::parallel_for("geosph::dem::contact_pairs", Kokkos::RangePolicy<>(0, G.n),
+                       ContactPairs<D>{G, p, Real(dt)});
+  Kokkos::parallel_for("geosph::dem::grain_sums", Kokkos::RangePolicy<>(0, G.n), GrainSums<D>{G, p, Real(dt)});
+}
+
+template <int D>
+void link_partner_slots(Grains<D>& G) {
+  if (G.n == 0) return;
+  const Grains<D> Gc = G;
+  Kokkos::parallel_for(
+      "geosph::dem::first_upper", Kokkos::RangePolicy<>(0, G.n), KOKKOS_LAMBDA(int i) {
+        int s = 0;
+        const int nn = Gc.nn(i), idi = Gc.id(i);
+        while (s < nn && Gc.nbr_id(i, s) < idi) ++s;
+        Gc.first_upper(i) = s;
+      });
+  if (int(G.pair_start.extent(0)) < G.n + 1) G.pair_start = Kokkos::View<int*>("geosph::dem::pair_start", G.capacity() + 1);
+  const auto start = G.pair_start;
+  const int n = G.n;
+  int total = 0;
+  Kokkos::parallel_scan(
+      "geosph::dem::pair_start", Kokkos::RangePolicy<>(0, n + 1),
+      KOKKOS_LAMBDA(int i, int& running, bool final) {
+        if (final) start(i) = running;
+        if (i < n) running += Gc.nn(i) - Gc.first_upper(i);
+      },
+      total);
+  if (int(G.pair_f.extent(0)) < total) {  // grows on a rebuild, with room to spare
+    const int cap = total + total / 4 + 16;
+    G.pair_f = Kokkos::View<Real* [D]>("geosph::dem::pair_f", cap);
+    G.pair_ta = Kokkos::View<Real* [Grains<D>::W]>("geosph::dem::pair_ta", cap);
+    G.pair_tb = Kokkos::View<Real* [Grains<D>::W]>("geosph::dem::pair_tb", cap);
+  }
+  Kokkos::parallel_for(
+      "geosph::dem::link_partner_slots", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int i) {
+        const int idi = Gc.id(i), up = Gc.first_upper(i);
+        for (int s = up; s < Gc.nn(i); ++s) Gc.pair_of(i, s) = start(i) + (s - up);
+        for (int s = 0; s < up; ++s) {
+          const int j = Gc.nbr(i, s);
+          int lo = Gc.first_upper(j), hi = Gc.nn(j) - 1, found = -1;  // i is among j's upper partners
+          while (lo <= hi) {
+            const int mid = (lo + hi) / 2, q = Gc.nbr_id(j, mid);
+            if (q == idi) { found = mid; break; }
+            if (q < idi) lo = mid + 1;
+            else hi = mid - 1;
+          }
+          Gc.pair_of(i, s) = start(j) + (found - Gc.first_upper(j));
+        }
+      });
 }
 
 template void grain_forces<2>(const Grains<2>&, const DemParams&, double);
 template void grain_forces<3>(const Grains<3>&, const DemParams&, double);
+template void link_partner_slots<2>(Grains<2>&);
+template void link_partner_slots<3>(Grains<3>&);
 
 }  // namespace geosph

@@ -67,6 +67,7 @@ int build_grain_table(Grains<D>& G, CellGrid<D>& grid, GrainTableScratch& old, R
         if (count > worst) worst = count;
       },
       Kokkos::Max<int>(most));
+  if (most <= slots) link_partner_slots(G);
   return most;
 }
 

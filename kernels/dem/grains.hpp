@@ -4,8 +4,8 @@
 //
 // Contacts live in a fixed-width table of `slots` entries per grain, sorted by the partner's
 // persistent id: nbr holds the partner's storage index, nbr_id its id, and hist_t / hist_r the
-// tangential displacement and rolling moment of that contact in the frame of the pair's lower id
-// (both grains keep the same copy, and update it bit for bit alike: dem/contact_pair.hpp).
+// tangential displacement and rolling moment of that contact, kept (and updated) in the row of
+// the pair's lower id.
 // Analytic walls keep their history in wall_t / wall_r, one slot per wall.
 #pragma once
 #include <Kokkos_Core.hpp>
@@ -42,6 +42,14 @@ struct Grains {
   Kokkos::View<Real**> hist_r;    // rolling moment per slot (EPSD), W components
   Kokkos::View<Real**> wall_t;    // tangential displacement per analytic wall, D components
   Kokkos::View<Real**> wall_r;    // rolling moment per analytic wall, W components
+  // Each pair is evaluated once, by its lower-id grain, into one entry of the compact pair
+  // buffers (rows of upper partners back to back); both grains find it through pair_of.
+  Kokkos::View<int**> pair_of;    // pair-buffer entry of slot s
+  Kokkos::View<int*> first_upper; // first slot whose partner has a higher id
+  Kokkos::View<int*> pair_start;  // first pair-buffer entry of the grain's upper partners
+  Kokkos::View<Real* [D]> pair_f;   // force on the lower-id grain (not per grain: sized by pairs)
+  Kokkos::View<Real* [W]> pair_ta;  // torque on the lower-id grain
+  Kokkos::View<Real* [W]> pair_tb;  // torque on the higher-id grain
   int n = 0;
   int slots = 0;
   int walls = 0;
@@ -69,7 +77,7 @@ struct Grains {
  private:
   // Column counts of the tables whose width is known at run time only.
   int columns(const std::string& label) const {
-    if (label == "geosph::dem::nbr" || label == "geosph::dem::nbr_id") return slots;
+    if (label == "geosph::dem::nbr" || label == "geosph::dem::nbr_id" || label == "geosph::dem::pair_of") return slots;
     if (label == "geosph::dem::hist_t") return slots * D;
     if (label == "geosph::dem::hist_r") return slots * W;
     if (label == "geosph::dem::wall_t") return (walls > 0 ? walls : 1) * D;
@@ -98,6 +106,8 @@ struct Grains {
     f("geosph::dem::hist_r", G.hist_r, FieldIo{"contact_rolling", S::No});
     f("geosph::dem::wall_t", G.wall_t, FieldIo{"wall_tangential", S::No});
     f("geosph::dem::wall_r", G.wall_r, FieldIo{"wall_rolling", S::No});
+    f("geosph::dem::pair_of", G.pair_of, FieldIo{});
+    f("geosph::dem::first_upper", G.first_upper, FieldIo{});
   }
 };
 

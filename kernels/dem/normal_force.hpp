@@ -12,24 +12,24 @@ namespace geosph {
 struct NormalForce {
   Real F;     // total normal force on the pair, along the line of centres
   Real S;     // tangent stiffness of the elastic part
-  Real root;  // sqrt(R delta) for Hertz (the contact radius a), 1 for linear
+  Real Sm;    // sqrt(S m): the dashpots scale with it (the tangential one by sqrt(kt/S))
 };
 
-KOKKOS_INLINE_FUNCTION NormalForce normal_force(const ContactLaw& law, Real delta, Real vn, Real R,
+KOKKOS_FORCEINLINE_FUNCTION NormalForce normal_force(const ContactLaw& law, Real delta, Real vn, Real R,
                                                 Real m) {
   NormalForce r;
   Real Fel, gamma;
   if (law.normal == NormalModel::Hertz) {
     const Real a = math::sqrt(R * delta);
-    r.root = a;
     r.S = Real(2) * law.E_star * a;
     Fel = Real(4) / Real(3) * law.E_star * a * delta;
-    gamma = Real(1.8257418583505538) * law.beta_n * math::sqrt(r.S * m);  // 2 sqrt(5/6)
+    r.Sm = math::sqrt(r.S * m);
+    gamma = Real(1.8257418583505538) * law.beta_n * r.Sm;  // 2 sqrt(5/6)
   } else {
-    r.root = Real(1);
     r.S = law.kn;
     Fel = law.kn * delta;
-    gamma = Real(2) * law.beta_n * math::sqrt(law.kn * m);
+    r.Sm = math::sqrt(law.kn * m);
+    gamma = Real(2) * law.beta_n * r.Sm;
   }
   r.F = Fel + gamma * vn;
   if (law.clip && r.F < Real(0)) r.F = Real(0);

@@ -13,7 +13,7 @@
 
 namespace geosph {
 
-KOKKOS_INLINE_FUNCTION Vec3 rolling_moment(const ContactLaw& law, Vec3& Mr, const Vec3& n,
+KOKKOS_FORCEINLINE_FUNCTION Vec3 rolling_moment(const ContactLaw& law, Vec3& Mr, const Vec3& n,
                                            const Vec3& w_roll, Real Fn, Real S, Real R, Real Ir,
                                            Real dt) {
   const Real cap = law.mu_r * R * math::fabs(Fn);

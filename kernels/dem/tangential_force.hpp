@@ -7,30 +7,27 @@
 #pragma once
 #include "core/compat.hpp"
 #include "dem/contact_law.hpp"
+#include "dem/normal_force.hpp"
 #include "dem/vec3.hpp"
 
 namespace geosph {
 
 // xi: displacement history (in, out); n: unit normal; vt: tangential relative velocity of the
-// first body's surface against the second's; Fn: total normal force; root: sqrt(R delta) (Hertz);
-// m: effective mass. Returns the tangential force on the first body.
-KOKKOS_INLINE_FUNCTION Vec3 tangential_force(const ContactLaw& law, Vec3& xi, const Vec3& n,
-                                             const Vec3& vt, Real Fn, Real root, Real m, Real dt) {
+// first body's surface against the second's; N: the normal force of this contact (its total, its
+// tangent stiffness S and sqrt(S m*)). Returns the tangential force on the first body.
+KOKKOS_FORCEINLINE_FUNCTION Vec3 tangential_force(const ContactLaw& law, Vec3& xi, const Vec3& n,
+                                                  const Vec3& vt, const NormalForce& N, Real dt) {
   if (law.tangential == TangentialModel::None) {
     xi = Vec3::zero();
     return Vec3::zero();
   }
   xi = rotate_into_plane(xi, n) + dt * vt;
-  Real kt, gamma;
-  if (law.normal == NormalModel::Hertz) {
-    kt = Real(8) * law.G_star * root;
-    gamma = Real(1.8257418583505538) * law.beta_t * math::sqrt(kt * m);  // 2 sqrt(5/6)
-  } else {
-    kt = law.kt;
-    gamma = Real(2) * law.beta_t * math::sqrt(kt * m);
-  }
+  // kt = 8 G* a = (4 G*/E*) S for Mindlin, kt = (kt/kn) kn linear: sqrt(kt m) = sqrt(kt/S) sqrt(S m)
+  const Real kt = law.kt_over_S * N.S;
+  const Real gamma = (law.normal == NormalModel::Hertz ? Real(1.8257418583505538) : Real(2)) * law.beta_t *
+                     law.sqrt_kt_over_S * N.Sm;  // 2 sqrt(5/6) for Hertz
   const Vec3 spring = (-kt) * xi;
-  const Real cap = law.mu * math::fabs(Fn);
+  const Real cap = law.mu * math::fabs(N.F);
   const Real s2 = dot(spring, spring);
   if (s2 > cap * cap) {  // sliding: the spring force is cut back to the Coulomb limit
     const Real ratio = cap / math::sqrt(s2);

@@ -78,7 +78,9 @@ ContactLaw make_contact_law(const Case& c, int p, int q) {
   law.E_star = Real(iE > 0 ? 1 / iE : 0);
   law.G_star = Real(iG > 0 ? 1 / iG : 0);
   law.kn = Real(k.kn);
-  law.kt = Real(k.kn * k.kt_over_kn);
+  const double ratio = hertz ? (iE > 0 ? 4 * (1 / iG) / (1 / iE) : 0) : k.kt_over_kn;  // Mindlin 8G*a over 2E*a
+  law.kt_over_S = Real(ratio);
+  law.sqrt_kt_over_S = Real(std::sqrt(ratio));
   law.beta_n = Real(damping_ratio(k.restitution, hertz, k.clip));
   law.beta_t = Real(damping_ratio(k.restitution, hertz, false));
   law.mu = Real(k.friction);

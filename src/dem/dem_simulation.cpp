@@ -224,6 +224,7 @@ void DemSimulation<D>::restore(const SnapshotData& s) {
       nbr(i, k) = it->second;
     }
   Kokkos::deep_copy(G_.nbr, nbr);
+  link_partner_slots(G_);
   time_ = s.time;
   step_ = s.step;
   prm_.time = Real(time_);
