@@ -26,6 +26,7 @@ geosph_gtest(unit_neighbour unit/test_neighbour.cpp)
 geosph_gtest(unit_kernels unit/test_kernels.cpp unit/test_particles.cpp unit/test_gauge.cpp)
 geosph_gtest(unit_case unit/test_case.cpp unit/test_convergence.cpp)
 geosph_gtest(unit_coupling unit/test_coupling.cpp)
+geosph_gtest(unit_dem_contact unit/test_dem_contact.cpp unit/test_dem_rolling.cpp)
 geosph_gtest(unit_soil_kernels unit/test_soil_kernels.cpp unit/test_soil_rates.cpp unit/test_soil_sph.cpp
             unit/test_deposit_front.cpp)
 geosph_gtest(regression_still_water regression/test_still_water.cpp)
@@ -83,4 +84,4 @@ set_tests_properties(cli_bad_input cli_thread_determinism cli_interrupt cli_swee
                      ENVIRONMENT "OMP_PROC_BIND=false" LABELS cli)
 # Quick tests (seconds each): what CI also runs in the float and debug presets.
 set_tests_properties(cli_bad_input cli_interrupt cli_bootstrap_missing_package PROPERTIES LABELS "cli;quick")
-set_tests_properties(unit_neighbour unit_kernels unit_case unit_coupling unit_soil_kernels PROPERTIES LABELS "unit;quick")
+set_tests_properties(unit_neighbour unit_kernels unit_case unit_coupling unit_soil_kernels unit_dem_contact PROPERTIES LABELS "unit;quick")
