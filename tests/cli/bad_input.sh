@@ -71,6 +71,26 @@ expect_failure empty_fluid "region \[geometry.water\] holds no particles" \
 expect_failure bad_expression "geometry.water.max.*unknown name 'W'" run $still --set 'geometry.water.max=["W", "H"]' --out "$work/a"
 expect_failure missing_restart "nope.h5: snapshot file not found" run $still --restart "$work/nope.h5" --out "$work/a"
 expect_failure bad_option "unknown option '--threads'" run $still --threads 2
+# Grains
+dem=cases/dem/dem_settle_3d.toml
+small=(--set 'geometry.lattice.max=[0.0999, 0.0999, 0.1998]' --set time.end=0.002)
+expect_failure grain_unknown_contact_key "key 'contacts.default.frictoin' is unknown; valid keys in \[contacts.default\]: .*friction" \
+  check $dem --set contacts.default.frictoin=0.3
+expect_failure grain_unknown_rolling "contacts.default.rolling.*must be \"none\", \"constant_torque\" \(type A\) or \"epsd\"" \
+  check $dem --set contacts.default.rolling=viscous
+expect_failure grain_restitution "contacts.default.restitution.*must lie in \(0, 1\]" check $dem --set contacts.default.restitution=0
+expect_failure grain_negative_diameter "geometry.lattice.diameter.*diameters must be > 0" check $dem --set geometry.lattice.diameter=-0.01
+expect_failure grain_with_water "grains together with SPH water, soil or wall particles are not supported yet" \
+  check $dem --set materials.water.model=tait
+expect_failure grain_no_contacts "\[contacts\].*no law between glass and glass" check $dem --set 'contacts.default.between=["glass", "glass"]' \
+  --set materials.steel.model=grain --set materials.steel.density=7800 --set materials.steel.E=2e11 --set materials.steel.nu=0.3 \
+  --set geometry.x0.material=steel --set 'contacts.default.between=["glass", "steel"]'
+expect_failure grain_probe_on_sph "'contacts' probes grains, and the case has none" check $still --set probes.c.type=contacts
+expect_failure grain_table_full "a grain has [0-9]+ neighbours .* but the table holds 3 per grain: raise \[dem\] contact_slots" \
+  run $dem "${small[@]}" --set dem.contact_slots=3 --out "$work/slots"
+expect_failure grain_unstable "grain [0-9]+ is not finite or left the domain.*dt_factor.*Last good snapshot" \
+  run $dem "${small[@]}" --set dem.dt=2e-3 --set time.end=0.2 --out "$work/grain_nan"
+
 # An unstable time step: the run stops at the first bad particle and names a good snapshot.
 expect_failure nan_mid_run "step [0-9]+ \(t = .*\): fluid particle [0-9]+ went bad.*Last good snapshot: .*particles_[0-9]{6}\.h5" \
   run $still --set sph.cfl=6 --set time.end=0.5 --set time.output_every=0.005 --out "$work/nan"

@@ -3,7 +3,8 @@
 # 3D (periodic across the slab's depth), and in 2D with free-slip walls (whose normal comes from
 # the wall particles around each wall: a pass that read the walls' density while writing it gave
 # 1 and 2 threads different results); so does the soil column collapse (stress, plastic strain,
-# friction walls and the failure report included), and the coupled submerged column.
+# friction walls and the failure report included), the coupled submerged column, and a settling
+# column of grains.
 # Usage: thread_determinism.sh GEOSPH SOURCE_DIR WORK_DIR
 set -eu
 geosph=$1 src=$2 work=$3
@@ -39,6 +40,15 @@ args=(run cases/submerged_column_2d.toml --set dp=soil_height/20 --set time.end=
 "$geosph" "${args[@]}" --num-threads 2 --out "$work/coupled-t2"
 for f in "$work/coupled-t1"/particles_*.h5 "$work/coupled-t1/probes.csv"; do
   cmp "$f" "$work/coupled-t2/$(basename "$f")"
+  n=$((n + 1))
+done
+# grains: a settling column (contacts, walls, the neighbour table rebuilt on the way)
+args=(run cases/dem/dem_settle_3d.toml --set 'geometry.lattice.max=[0.0999, 0.0999, 0.1998]' --set time.end=0.012
+      --set time.output_every=0.006 --quiet)
+"$geosph" "${args[@]}" --num-threads 1 --out "$work/grains-t1"
+"$geosph" "${args[@]}" --num-threads 2 --out "$work/grains-t2"
+for f in "$work/grains-t1"/particles_*.h5 "$work/grains-t1/probes.csv"; do
+  cmp "$f" "$work/grains-t2/$(basename "$f")"
   n=$((n + 1))
 done
 echo "$n files bit-identical between 1 and 2 threads"

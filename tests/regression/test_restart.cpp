@@ -1,5 +1,5 @@
 // Restart: continuing from a mid-run snapshot reproduces the uninterrupted run bit for bit, for
-// water (the dam break), for soil (the column collapse: stress, plastic strain, the friction
+// grains (a settling column), for water (the dam break), for soil (the column collapse: stress, plastic strain, the friction
 // walls' load state, the reference positions) and for moving walls (the accelerated tank). The restart from the snapshot Ctrl-C writes is
 // tested in tests/cli/interrupt.sh.
 #include <gtest/gtest.h>
@@ -76,6 +76,14 @@ TEST(Restart, MultiRateContinuationIsBitIdentical) {
                                {"dp=soil_height/20", "materials.sand.c=0", "materials.sand.E=20e6",
                                 "coupling.multi_rate=true", "time.end=0.06", "time.output_every=0.02"},
                                "multi_rate", 2);
+}
+
+// Grains: a settling column (contact history, neighbour table rebuilt across the restart).
+TEST(Restart, GrainsSettleBitIdentical) {
+  expect_restart_bit_identical("dem/dem_settle_3d.toml",
+                               {"geometry.lattice.max=[0.0999, 0.0999, 0.1998]", "time.end=0.012",
+                                "time.output_every=0.004", "time.probe_every=0.001"},
+                               "dem", 1);
 }
 
 }  // namespace
