@@ -38,9 +38,10 @@ class DemSimulation {
 
   Grains<D>& grains() { return G_; }
   const DemParams& params() const { return prm_; }
+  // Rebuilds the neighbour table now (the stepper does when a grain moved half the skin).
+  void rebuild_table();
 
  private:
-  void rebuild_table();
   void fail_on_bad_grain();
 
   Case case_;
