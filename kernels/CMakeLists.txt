@@ -14,6 +14,7 @@ add_library(geosph_kernels STATIC
   dem/grain_forces.cpp
   dem/grain_integrate.cpp
   dem/grain_table.cpp
-  dem/grain_probes.cpp)
+  dem/grain_probes.cpp
+  dem/box_walls.cpp)
 target_include_directories(geosph_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(geosph_kernels PUBLIC Kokkos::kokkos geosph_options)

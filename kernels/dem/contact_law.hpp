@@ -35,13 +35,29 @@ struct ContactLaw {
 
 static_assert(std::is_trivially_copyable<ContactLaw>::value, "ContactLaw must be trivially copyable");
 
-// A plane wall of the grains: a point on it at time 0, its unit normal into the grains and its
-// velocity (it stands at p + u t).
-// Its law with grain material m is wall_laws(k * materials + m) for wall k.
+// A plane wall of the grains: a point on it (state: it moves with velocity u, prescribed or set
+// by a servo), its unit normal into the grains. Its law with grain material m is
+// wall_laws(k * materials + m) for wall k.
 struct WallPlane {
   Real p[3] = {0, 0, 0};
   Real n[3] = {0, 0, 0};
   Real u[3] = {0, 0, 0};
+};
+
+// Walls of a box specimen (lab tests), controlled per axis: held, a servo to a normal stress
+// (the gain from the contact stiffness on the wall, as Yade's triaxial controller), or a strain
+// rate; from shear_start one axis switches to the shear strain rate. Stresses compressive positive.
+struct BoxControl {
+  enum Mode : int { Held = 0, Stress = 1, StrainRate = 2 };
+  int wall[3][2] = {{-1, -1}, {-1, -1}, {-1, -1}};  // walls (low, high side) of each axis
+  int mode[3] = {0, 0, 0};
+  Real stress[3] = {0, 0, 0};       // servo targets (Pa)
+  Real strain_rate[3] = {0, 0, 0};  // 1/s, positive shortens the axis
+  int shear_axis = -1;
+  Real shear_rate = 0, shear_start = 0;
+  Real gain = 0.5;       // fraction of the force error the servo removes in a step
+  Real max_speed = 0;    // cap on a servo wall's speed (m/s)
+  Real depth = 1;        // 2D: out-of-plane thickness of the disks (m)
 };
 
 static_assert(std::is_trivially_copyable<WallPlane>::value, "WallPlane must be trivially copyable");

@@ -57,4 +57,18 @@ struct GrainTotals {
 template <int D>
 GrainTotals grain_totals(const Grains<D>& G, const DemParams& p);
 
+// Tensors over all grains (components xx yy zz xy xz yz): the Love-Weber sum of branch (centre
+// to contact point) times contact force, walls included (divide by the volume for the stress,
+// compression negative; grain pairs from the last force evaluation, wall contacts from their
+// elastic normal and spring tangential force), the fabric sum of n n over grain contacts, and the
+// grains' solid volume (2D: area times the unit depth).
+struct GrainTensors {
+  double love_weber[6] = {0, 0, 0, 0, 0, 0};
+  double fabric[6] = {0, 0, 0, 0, 0, 0};
+  double contacts = 0;
+  double solid_volume = 0;
+};
+template <int D>
+GrainTensors grain_tensors(const Grains<D>& G, const DemParams& p);
+
 }  // namespace geosph

@@ -20,11 +20,11 @@ struct DemParams {
   Real length[3] = {0, 0, 0};  // domain edge lengths (minimum image on periodic axes)
   int periodic[3] = {0, 0, 0};
   Real local_damping = 0;      // Cundall's non-viscous damping coefficient (0: off)
-  Real time = 0;               // walls stand at p + u time
+  int has_box = 0;             // box[0] controls some of the walls
+  Kokkos::View<BoxControl*> box;
+  Kokkos::View<double*> wall_load;  // per wall: elastic normal force and contact stiffness on it
 
-  KOKKOS_INLINE_FUNCTION Vec3 wall_point(const WallPlane& w) const {
-    return vec3(w.p[0] + w.u[0] * time, w.p[1] + w.u[1] * time, w.p[2] + w.u[2] * time);
-  }
+  KOKKOS_INLINE_FUNCTION static Vec3 wall_point(const WallPlane& w) { return vec3(w.p[0], w.p[1], w.p[2]); }
 
   KOKKOS_INLINE_FUNCTION void minimum_image(Vec3& d, int dim) const {
     for (int a = 0; a < dim; ++a) {

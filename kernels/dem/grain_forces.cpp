@@ -93,7 +93,7 @@ struct GrainSums {
     for (int k = 0; k < p.n_walls; ++k) {
       const WallPlane& w = p.walls(k);
       const Vec3 nw = vec3(w.n[0], w.n[1], w.n[2]);
-      const Real gap = dot(xi - p.wall_point(w), nw);
+      const Real gap = dot(xi - DemParams::wall_point(w), nw);
       Vec3 xi_h = load3<D>(G.wall_t, i, k * D);
       Vec3 Mr_h = load_spin<D>(G.wall_r, i, k * W);
       if (gap >= ri) {

@@ -51,7 +51,7 @@ struct TotalsFunctor {
     }
     for (int k = 0; k < p.n_walls; ++k) {
       const WallPlane& wp = p.walls(k);
-      const Real gap = dot(xi - p.wall_point(wp), vec3(wp.n[0], wp.n[1], wp.n[2]));
+      const Real gap = dot(xi - DemParams::wall_point(wp), vec3(wp.n[0], wp.n[1], wp.n[2]));
       if (gap >= ri) continue;
       ++touching;
       s[3] += 1;
@@ -63,7 +63,92 @@ struct TotalsFunctor {
     s[5] += touching == 1;
   }
 };
+constexpr int n_tensors = 14;
+
+template <int D>
+struct TensorsFunctor {
+  using value_type = double[];
+  unsigned value_count = n_tensors;
+  Grains<D> G;
+  DemParams p;
+
+  KOKKOS_INLINE_FUNCTION void init(double* s) const {
+    for (int k = 0; k < n_tensors; ++k) s[k] = 0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(volatile double* s, const volatile double* o) const {
+    for (int k = 0; k < n_tensors; ++k) s[k] += o[k];
+  }
+  KOKKOS_INLINE_FUNCTION void join(double* s, const double* o) const {
+    for (int k = 0; k < n_tensors; ++k) s[k] += o[k];
+  }
+  // symmetric part of a (x) b into s[0..5]
+  KOKKOS_INLINE_FUNCTION static void add_sym(double* s, const Vec3& a, const Vec3& b) {
+    s[0] += a[0] * b[0];
+    s[1] += a[1] * b[1];
+    s[2] += a[2] * b[2];
+    s[3] += 0.5 * (a[0] * b[1] + a[1] * b[0]);
+    s[4] += 0.5 * (a[0] * b[2] + a[2] * b[0]);
+    s[5] += 0.5 * (a[1] * b[2] + a[2] * b[1]);
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(int i, double* s) const {
+    const Vec3 xi = load3<D>(G.x, i);
+    const Real ri = G.radius(i);
+    s[13] += D == 3 ? 4.0 / 3.0 * 3.14159265358979323846 * ri * ri * ri : 3.14159265358979323846 * ri * ri;
+    const int up = G.first_upper(i);
+    for (int k = up; k < G.nn(i); ++k) {  // each grain pair once: branch a -> b times F on a
+      const int j = G.nbr(i, k);
+      Vec3 d = load3<D>(G.x, j) - xi;
+      p.minimum_image(d, D);
+      const Real dist = math::sqrt(dot(d, d));
+      if (dist >= ri + G.radius(j)) continue;
+      const Vec3 F = load3<D>(G.pair_f, G.pair_of(i, k));
+      add_sym(s, d, F);  // (x_c - x_a) F_a + (x_c - x_b)(-F_a) = (x_b - x_a) F_a
+      const Vec3 n = (Real(1) / dist) * d;
+      add_sym(s + 6, n, n);
+      s[12] += 1;
+    }
+    for (int k = 0; k < p.n_walls; ++k) {
+      const WallPlane& w = p.walls(k);
+      const Vec3 nw = vec3(w.n[0], w.n[1], w.n[2]);
+      const Real gap = dot(xi - DemParams::wall_point(w), nw);
+      if (gap >= ri) continue;
+      const ContactLaw& law = p.wall_laws(k * p.materials + G.mat(i));
+      ContactLaw elastic = law;
+      elastic.beta_n = 0;
+      const NormalForce N = normal_force(elastic, ri - gap, Real(0), ri, G.m(i));
+      Vec3 F = N.F * nw;  // on the grain, away from the wall
+      if (law.tangential == TangentialModel::Spring) {
+        const Vec3 xi_h = load3<D>(G.wall_t, i, k * D);
+        Vec3 Ft = (-(law.kt_over_S * N.S)) * xi_h;
+        const Real f2 = dot(Ft, Ft), cap = law.mu * N.F;
+        if (f2 > cap * cap) Ft = (cap / math::sqrt(f2)) * Ft;
+        F += Ft;
+      }
+      add_sym(s, (-gap) * nw, F);  // branch from the centre to the contact point on the wall
+    }
+  }
+};
+
 }  // namespace
+
+template <int D>
+GrainTensors grain_tensors(const Grains<D>& G, const DemParams& p) {
+  double s[n_tensors] = {0};
+  if (G.n > 0)
+    Kokkos::parallel_reduce("geosph::dem::grain_tensors", Kokkos::RangePolicy<>(0, G.n),
+                            TensorsFunctor<D>{n_tensors, G, p}, s);
+  GrainTensors t;
+  for (int k = 0; k < 6; ++k) {
+    t.love_weber[k] = s[k];
+    t.fabric[k] = s[6 + k];
+  }
+  t.contacts = s[12];
+  t.solid_volume = s[13];
+  return t;
+}
+
+template GrainTensors grain_tensors<2>(const Grains<2>&, const DemParams&);
+template GrainTensors grain_tensors<3>(const Grains<3>&, const DemParams&);
 
 template <int D>
 GrainTotals grain_totals(const Grains<D>& G, const DemParams& p) {

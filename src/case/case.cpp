@@ -220,8 +220,9 @@ void read_geometry(Section& root, Case& c) {
     RegionSpec s;
     s.name = name;
     s.type = r.text("type");
-    if (s.type == "plane") {  // an analytic wall of the grains
-      read_grain_wall(r, c, name);
+    if (s.type == "plane" || s.type == "box_walls") {  // analytic walls of the grains
+      if (s.type == "plane") read_grain_wall(r, c, name);
+      else read_grain_box(r, c, name);
       r.finish();
       continue;
     }
@@ -253,7 +254,7 @@ void read_geometry(Section& root, Case& c) {
       if (s.points.size() < 3) r.fail("points", "a polygon needs at least 3 points");
       if (r.has("origin")) s.origin = r.numbers("origin", 2);
     } else {
-      r.fail("type", "unknown region type '" + s.type + "' (known: box, polygon, tank, plane)");
+      r.fail("type", "unknown region type '" + s.type + "' (known: box, polygon, tank, plane, box_walls)");
     }
     if (!s.is_wall && !s.is_soil) s.hydrostatic = r.boolean("hydrostatic", true);
     c.regions.push_back(s);
@@ -341,7 +342,7 @@ void read_probes(Section& root, Case& c) {
       p.fail("type", "unknown probe type '" + type +
                          "' (known: pressure, stress, surface, gauge, front, kinetic_energy, volume; for "
                          "grains kinetic_energy, rotational_energy, contacts, wall_contacts, coordination, "
-                         "unbalanced_force)");
+                         "unbalanced_force, wall_stress, box_length, love_weber_stress, fabric, porosity)");
     }
     s.extremes = p.boolean("extremes", false);
     s.has_reference = p.has("reference");

@@ -85,7 +85,8 @@ struct RegionSpec {
 
 enum class ProbeType { Pressure, Stress, Surface, Gauge, Front, KineticEnergy, Volume,
                        // grains
-                       RotationalEnergy, Contacts, WallContacts, Coordination, UnbalancedForce };
+                       RotationalEnergy, Contacts, WallContacts, Coordination, UnbalancedForce,
+                       WallStress, BoxLength, LoveWeber, Fabric, Porosity };
 
 struct ProbeSpec {
   std::string name;
@@ -101,6 +102,7 @@ struct ProbeSpec {
   bool soil = false;          // front, kinetic_energy, volume: of the soil (else the fluid)
   bool grains = false;        // kinetic_energy of the grains
   bool rattlers = true;       // coordination: count grains with fewer than 2 contacts too
+  int side = 0;               // wall_stress: the box wall's side on `axis` (0 low, 1 high)
   int axis = 0;               // front: which coordinate
   double min_fill = 0;        // front of soil: only particles whose kernel is this full (0 = all)
   double min_thickness = 0;   // front of soil: where the deposit is this thick (m; 0 = not used),

@@ -95,6 +95,58 @@ void read_grain_wall(Section& r, Case& c, const std::string& name) {
   c.dem.walls.push_back(w);
 }
 
+void read_grain_box(Section& r, Case& c, const std::string& name) {
+  GrainBoxSpec& b = c.dem.box;
+  if (b.active) r.fail("type", "a case holds one box_walls specimen (already [geometry." + b.name + "])");
+  b.active = true;
+  b.name = name;
+  b.material = grain_material(r, c);
+  const int D = c.dimension;
+  b.min = r.numbers("min", D);
+  b.max = r.numbers("max", D);
+  for (int a = 0; a < D; ++a)
+    if (!(b.max[a] > b.min[a])) r.fail("max", "must exceed min on every axis");
+  const std::vector<std::string> modes = r.texts("control");
+  if (int(modes.size()) != D) r.fail("control", "gives one control per axis (\"stress\", \"strain_rate\" or \"fixed\")");
+  b.stress = r.numbers("stress", D, std::vector<double>(D, 0.0));
+  b.strain_rate = r.numbers("strain_rate", D, std::vector<double>(D, 0.0));
+  bool servo = false;
+  for (int a = 0; a < D; ++a) {
+    if (modes[a] == "fixed") b.mode.push_back(0);
+    else if (modes[a] == "stress") b.mode.push_back(1);
+    else if (modes[a] == "strain_rate") b.mode.push_back(2);
+    else r.fail("control", "must be \"stress\", \"strain_rate\" or \"fixed\" per axis, not '" + modes[a] + "'");
+    if (b.mode[a] == 1 && !(b.stress[a] > 0)) r.fail("stress", "a stress-controlled axis needs its target > 0 (Pa, compressive)");
+    servo = servo || b.mode[a] == 1;
+  }
+  b.gain = r.number("gain", 0.5);
+  if (!(b.gain > 0 && b.gain < 1)) r.fail("gain", "must lie in (0, 1): the fraction of the force error removed per step");
+  if (servo || r.has("max_speed")) {
+    b.max_speed = r.number("max_speed");
+    if (!(b.max_speed > 0)) r.fail("max_speed", "the servo walls' speed cap must be > 0 (m/s)");
+  }
+  if (r.has("shear_axis")) {
+    b.shear_axis = r.integer("shear_axis", -1);
+    if (b.shear_axis < 0 || b.shear_axis >= D) r.fail("shear_axis", "must be 0 .. dimension - 1");
+    b.shear_rate = r.number("shear_strain_rate");
+    if (!(b.shear_rate > 0)) r.fail("shear_strain_rate", "must be > 0 (1/s, compression)");
+  }
+  // its walls: planes on each face, normals inward
+  for (int a = 0; a < D; ++a)
+    for (int side = 0; side < 2; ++side) {
+      GrainWallSpec w;
+      w.name = name + "." + "xyz"[a] + (side ? "1" : "0");
+      w.material = b.material;
+      w.point = side ? b.max : b.min;
+      w.normal.assign(D, 0.0);
+      w.normal[a] = side ? -1.0 : 1.0;
+      w.velocity.assign(D, 0.0);
+      w.box_axis = a;
+      w.box_side = side;
+      c.dem.walls.push_back(w);
+    }
+}
+
 void read_dem(Section& root, Case& c) {
   DemSpec& d = c.dem;
   d.active = !d.regions.empty();
@@ -160,6 +212,10 @@ void read_dem(Section& root, Case& c) {
         if (!(k.kt_over_kn >= 0)) s.fail("kt_over_kn", "must be >= 0");
       }
       k.clip = s.boolean("no_attraction", false);
+      if (s.has("preparation_friction")) {
+        k.preparation_friction = s.number("preparation_friction");
+        if (!(k.preparation_friction >= 0)) s.fail("preparation_friction", "must be >= 0");
+      }
       d.contacts.push_back(k);
       s.finish();
     }
@@ -177,7 +233,7 @@ void read_dem(Section& root, Case& c) {
             ++named;
         if (named > 1)
           ct.fail_section("gives two laws between " + d.materials[p].name + " and " + d.materials[q].name);
-        if (named == 0 && defaults == 0)
+        if (named == 0 && defaults == 0 && !(d.materials[p].rigid && d.materials[q].rigid))
           ct.fail_section("has no law between " + d.materials[p].name + " and " + d.materials[q].name +
                           " and no default (a [contacts.NAME] without `between`)");
       }
@@ -193,6 +249,12 @@ void read_dem(Section& root, Case& c) {
   if (d.contact_slots < 1 || d.contact_slots > 256) s.fail("contact_slots", "must lie in [1, 256]");
   d.local_damping = s.number("local_damping", 0.0);
   if (!(d.local_damping >= 0 && d.local_damping < 1)) s.fail("local_damping", "must lie in [0, 1) (0 = off)");
+  bool prep = d.box.shear_axis >= 0;
+  for (const auto& k : d.contacts) prep = prep || k.preparation_friction >= 0;
+  if (prep || s.has("preparation_end")) {
+    d.preparation_end = s.number("preparation_end");
+    if (!(d.preparation_end > 0)) s.fail("preparation_end", "must be > 0 (s): when the preparation friction gives way and the shear starts");
+  }
   s.finish();
 }
 
@@ -202,9 +264,33 @@ bool read_grain_probe(Section& p, const std::string& type, const Case& c, ProbeS
   else if (type == "wall_contacts") s.type = ProbeType::WallContacts;
   else if (type == "coordination") s.type = ProbeType::Coordination;
   else if (type == "unbalanced_force") s.type = ProbeType::UnbalancedForce;
+  else if (type == "wall_stress") s.type = ProbeType::WallStress;
+  else if (type == "box_length") s.type = ProbeType::BoxLength;
+  else if (type == "love_weber_stress") s.type = ProbeType::LoveWeber;
+  else if (type == "fabric") s.type = ProbeType::Fabric;
+  else if (type == "porosity") s.type = ProbeType::Porosity;
   else return false;
   if (!c.dem.active) p.fail("type", "'" + type + "' probes grains, and the case has none");
   if (s.type == ProbeType::Coordination) s.rattlers = p.boolean("rattlers", true);
+  const bool box = s.type == ProbeType::WallStress || s.type == ProbeType::BoxLength ||
+                   s.type == ProbeType::LoveWeber || s.type == ProbeType::Porosity;
+  if (box && !c.dem.box.active) p.fail("type", "'" + type + "' reads the box specimen ([geometry] type = \"box_walls\"), and the case has none");
+  if (s.type == ProbeType::WallStress || s.type == ProbeType::BoxLength) {
+    s.axis = p.integer("axis", 0);
+    if (s.axis < 0 || s.axis >= c.dimension) p.fail("axis", "must be 0 .. dimension - 1");
+  }
+  if (s.type == ProbeType::WallStress) {
+    s.side = p.integer("side", 1);
+    if (s.side != 0 && s.side != 1) p.fail("side", "must be 0 (the low wall) or 1 (the high wall)");
+  }
+  if (s.type == ProbeType::LoveWeber || s.type == ProbeType::Fabric) {
+    const std::string comp = p.text("component");
+    const char* names[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+    s.component = -1;
+    for (int k = 0; k < 6; ++k)
+      if (comp == names[k]) s.component = k;
+    if (s.component < 0) p.fail("component", "must be one of xx, yy, zz, xy, xz, yz");
+  }
   return true;
 }
 

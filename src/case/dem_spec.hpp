@@ -32,6 +32,7 @@ struct ContactSpec {
   double kn = 0;                  // linear: normal stiffness (N/m)
   double kt_over_kn = 2.0 / 7.0;  // linear: tangential stiffness ratio
   bool clip = false;              // the normal force never pulls; restitution mapped to match
+  double preparation_friction = -1;  // friction before [dem] preparation_end (< 0: `friction`)
 };
 
 // [geometry.NAME] with kind = "grains": a box of grains.
@@ -54,6 +55,22 @@ struct GrainWallSpec {
   std::string name;
   int material = 0;
   std::vector<double> point, normal, velocity;  // normal points into the grains (unit)
+  int box_axis = -1, box_side = -1;  // a wall of the box specimen: its axis and side (0 low, 1 high)
+};
+
+// [geometry.NAME] with type = "box_walls": the walls of a box specimen, controlled per axis.
+struct GrainBoxSpec {
+  bool active = false;
+  std::string name;
+  int material = 0;
+  std::vector<double> min, max;
+  std::vector<int> mode;             // BoxControl::Mode per axis
+  std::vector<double> stress;        // Pa, compressive positive
+  std::vector<double> strain_rate;   // 1/s, positive shortens
+  int shear_axis = -1;               // from [dem] preparation_end this axis runs at shear_strain_rate
+  double shear_rate = 0;
+  double gain = 0.5;
+  double max_speed = 0;              // m/s
 };
 
 struct DemSpec {
@@ -62,6 +79,8 @@ struct DemSpec {
   std::vector<ContactSpec> contacts;
   std::vector<GrainRegionSpec> regions;
   std::vector<GrainWallSpec> walls;
+  GrainBoxSpec box;
+  double preparation_end = 0;    // preparation_friction gives way to friction, the shear starts
   double dt = 0;                 // fixed time step; 0 = dt_factor x the shortest contact time
   double dt_factor = 0.2;        // ... of the Rayleigh time (0.2 x: e.g. the usual 20 %)
   double skin = 0;               // Verlet skin (m); 0 = 0.1 x the largest diameter

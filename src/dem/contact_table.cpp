@@ -7,13 +7,15 @@ namespace geosph {
 
 namespace {
 const ContactSpec& spec_between(const Case& c, int p, int q) {
+  static const ContactSpec none;
   const std::string &a = c.dem.materials[p].name, &b = c.dem.materials[q].name;
   const ContactSpec* fallback = nullptr;
   for (const auto& k : c.dem.contacts) {
     if (k.between.empty()) fallback = &k;
     else if ((k.between[0] == a && k.between[1] == b) || (k.between[0] == b && k.between[1] == a)) return k;
   }
-  return *fallback;  // the parser made sure there is one
+  if (!fallback) return none;
+  return *fallback;  // the parser made sure there is one (rigid pairs aside: they never meet)
 }
 double inv_E(const GrainMaterialSpec& m) { return m.rigid ? 0.0 : (1 - m.nu * m.nu) / m.E; }
 double inv_G(const GrainMaterialSpec& m) { return m.rigid ? 0.0 : 2 * (2 - m.nu) * (1 + m.nu) / m.E; }
@@ -64,7 +66,7 @@ double damping_ratio(double e, bool hertz, bool clip) {
   return 0.5 * (lo + hi);
 }
 
-ContactLaw make_contact_law(const Case& c, int p, int q) {
+ContactLaw make_contact_law(const Case& c, int p, int q, bool preparation) {
   const ContactSpec& k = spec_between(c, p, q);
   const GrainMaterialSpec &a = c.dem.materials[p], &b = c.dem.materials[q];
   ContactLaw law;
@@ -83,7 +85,7 @@ ContactLaw make_contact_law(const Case& c, int p, int q) {
   law.sqrt_kt_over_S = Real(std::sqrt(ratio));
   law.beta_n = Real(damping_ratio(k.restitution, hertz, k.clip));
   law.beta_t = Real(damping_ratio(k.restitution, hertz, false));
-  law.mu = Real(k.friction);
+  law.mu = Real(preparation && k.preparation_friction >= 0 ? k.preparation_friction : k.friction);
   law.mu_r = Real(k.rolling_friction);
   law.eta_r = Real(k.rolling_damping);
   law.clip = k.clip ? 1 : 0;

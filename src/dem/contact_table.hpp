@@ -16,8 +16,9 @@ double damping_ratio(double e, bool hertz, bool clip);
 // The restitution coefficient a damping ratio returns (the dimensionless contact integrated).
 double restitution_of(double beta, bool hertz, bool clip);
 
-// The law between grain materials p and q (or a wall of material q), from the case.
-ContactLaw make_contact_law(const Case& c, int p, int q);
+// The law between grain materials p and q (or a wall of material q), from the case; with
+// `preparation` its preparation_friction (where given) in place of friction.
+ContactLaw make_contact_law(const Case& c, int p, int q, bool preparation = false);
 
 // Shortest contact time scale over the materials: Rayleigh time pi R sqrt(rho/G) /
 // (0.1631 nu + 0.8766) of the smallest grain of each material for Hertz, pi sqrt(m*/kn) for linear.

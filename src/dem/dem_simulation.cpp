@@ -65,11 +65,15 @@ DemSimulation<D>::DemSimulation(const Case& c) : case_(c) {
   prm_.wall_laws = Kokkos::View<ContactLaw*>("geosph::dem::wall_laws", std::max(1, nw * nm));
   prm_.walls = Kokkos::View<WallPlane*>("geosph::dem::walls", std::max(1, nw));
   {
-    auto lh = Kokkos::create_mirror_view(prm_.laws);
+    laws_final_.resize(nm * nm);
+    laws_prep_.resize(nm * nm);
     for (int p = 0; p < nm; ++p)
-      for (int q = 0; q < nm; ++q) lh(p * nm + q) = make_contact_law(c, p, q);
-    Kokkos::deep_copy(prm_.laws, lh);
-    auto wl = Kokkos::create_mirror_view(prm_.wall_laws);
+      for (int q = 0; q < nm; ++q) {
+        laws_final_[p * nm + q] = make_contact_law(c, p, q, false);
+        laws_prep_[p * nm + q] = make_contact_law(c, p, q, true);
+      }
+    wall_laws_final_.resize(std::max(1, nw * nm));
+    wall_laws_prep_.resize(std::max(1, nw * nm));
     auto wh = Kokkos::create_mirror_view(prm_.walls);
     for (int k = 0; k < nw; ++k) {
       const GrainWallSpec& ws = c.dem.walls[k];
@@ -77,11 +81,38 @@ DemSimulation<D>::DemSimulation(const Case& c) : case_(c) {
         wh(k).p[a] = Real(ws.point[a]);
         wh(k).n[a] = Real(ws.normal[a]);
         wh(k).u[a] = Real(ws.velocity[a]);
+        moving_walls_ = moving_walls_ || ws.velocity[a] != 0;
       }
-      for (int p = 0; p < nm; ++p) wl(k * nm + p) = make_contact_law(c, p, ws.material);
+      for (int p = 0; p < nm; ++p) {
+        wall_laws_final_[k * nm + p] = make_contact_law(c, p, ws.material, false);
+        wall_laws_prep_[k * nm + p] = make_contact_law(c, p, ws.material, true);
+      }
     }
-    Kokkos::deep_copy(prm_.wall_laws, wl);
     Kokkos::deep_copy(prm_.walls, wh);
+    use_laws(c.dem.preparation_end > 0);
+  }
+  prm_.wall_load = Kokkos::View<double*>("geosph::dem::wall_load", std::max(1, 2 * nw));
+  prm_.box = Kokkos::View<BoxControl*>("geosph::dem::box", 1);
+  if (c.dem.box.active) {
+    const GrainBoxSpec& b = c.dem.box;
+    BoxControl bc;
+    for (int k = 0; k < nw; ++k)
+      if (c.dem.walls[k].box_axis >= 0) bc.wall[c.dem.walls[k].box_axis][c.dem.walls[k].box_side] = k;
+    for (int a = 0; a < D; ++a) {
+      bc.mode[a] = b.mode[a];
+      bc.stress[a] = Real(b.stress[a]);
+      bc.strain_rate[a] = Real(b.strain_rate[a]);
+    }
+    bc.shear_axis = b.shear_axis;
+    bc.shear_rate = Real(b.shear_rate);
+    bc.shear_start = Real(c.dem.preparation_end);
+    bc.gain = Real(b.gain);
+    bc.max_speed = Real(b.max_speed);
+    auto bh = Kokkos::create_mirror_view(prm_.box);
+    bh(0) = bc;
+    Kokkos::deep_copy(prm_.box, bh);
+    prm_.has_box = 1;
+    moving_walls_ = true;
   }
   for (int a = 0; a < D; ++a) {
     prm_.gravity[a] = Real(c.gravity[a]);
@@ -102,6 +133,19 @@ DemSimulation<D>::DemSimulation(const Case& c) : case_(c) {
     if (per[a] && grid_.nc[a] < 2 * CellGrid<D>::reach + 1)
       throw InputError(c.file + ": [domain] periodic axis " + std::to_string(a) +
                        " is too short for the largest grain plus skin");
+}
+
+template <int D>
+void DemSimulation<D>::use_laws(bool preparation) {
+  preparing_ = preparation;
+  const std::vector<ContactLaw>& a = preparation ? laws_prep_ : laws_final_;
+  const std::vector<ContactLaw>& b = preparation ? wall_laws_prep_ : wall_laws_final_;
+  auto lh = Kokkos::create_mirror_view(prm_.laws);
+  for (std::size_t k = 0; k < a.size(); ++k) lh(k) = a[k];
+  Kokkos::deep_copy(prm_.laws, lh);
+  auto wl = Kokkos::create_mirror_view(prm_.wall_laws);
+  for (std::size_t k = 0; k < b.size(); ++k) wl(k) = b[k];
+  Kokkos::deep_copy(prm_.wall_laws, wl);
 }
 
 template <int D>
@@ -135,22 +179,65 @@ void DemSimulation<D>::fail_on_bad_grain() {
 
 template <int D>
 void DemSimulation<D>::initialise() {
-  prm_.time = Real(time_);
   rebuild_table();
   grain_forces(G_, prm_, dt_);
+  control_walls(G_, prm_, time_, dt_);
   fail_on_bad_grain();
 }
 
 template <int D>
 void DemSimulation<D>::advance(double dt) {
   const Real moved2 = kick_drift(G_, prm_, dt);
+  if (moving_walls_) move_walls(prm_, dt);
   time_ += dt;
   ++step_;
-  prm_.time = Real(time_);
   if (moved2 >= bad_move) fail_on_bad_grain();
   if (moved2 > Real(0.25 * skin_ * skin_)) rebuild_table();
+  if (preparing_ && time_ >= case_.dem.preparation_end - 1e-12) use_laws(false);  // once
   grain_forces(G_, prm_, dt);
   kick(G_, dt);
+  control_walls(G_, prm_, time_, dt);
+}
+
+template <int D>
+double DemSimulation<D>::box_length(int axis) const {
+  auto wh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), prm_.walls);
+  auto bh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), prm_.box);
+  return double(wh(bh(0).wall[axis][1]).p[axis]) - double(wh(bh(0).wall[axis][0]).p[axis]);
+}
+
+template <int D>
+std::vector<double> DemSimulation<D>::wall_loads() const {
+  auto lh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), prm_.wall_load);
+  std::vector<double> out(prm_.n_walls);
+  for (int k = 0; k < prm_.n_walls; ++k) out[k] = lh(2 * k);
+  return out;
+}
+
+template <int D>
+double DemSimulation<D>::box_probe(const ProbeSpec& pr) {
+  double L[3] = {1, 1, 1};
+  if (case_.dem.box.active)
+    for (int a = 0; a < D; ++a) L[a] = box_length(a);
+  double volume = D == 2 ? 1.0 : 1.0;  // 2D: per unit depth (disks are 1 m thick)
+  for (int a = 0; a < D; ++a) volume *= L[a];
+  switch (pr.type) {
+    case ProbeType::BoxLength: return L[pr.axis];
+    case ProbeType::WallStress: {
+      auto bh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), prm_.box);
+      double area = 1;
+      for (int a = 0; a < D; ++a)
+        if (a != pr.axis) area *= L[a];
+      return wall_loads()[bh(0).wall[pr.axis][pr.side]] / area;  // compressive positive
+    }
+    case ProbeType::LoveWeber: return grain_tensors(G_, prm_).love_weber[pr.component] / volume;
+    case ProbeType::Fabric: {
+      const GrainTensors t = grain_tensors(G_, prm_);
+      return t.contacts > 0 ? t.fabric[pr.component] / t.contacts : 0.0;
+    }
+    case ProbeType::Porosity: return 1 - grain_tensors(G_, prm_).solid_volume / volume;
+    default: return 0;
+  }
 }
 
 template <int D>
@@ -176,6 +263,11 @@ std::vector<double> DemSimulation<D>::probe_values() {
                                                 (t.contact_force / std::max(1.0, t.contacts + t.wall_contacts))
                                           : 0.0);
         break;
+      case ProbeType::WallStress:
+      case ProbeType::BoxLength:
+      case ProbeType::LoveWeber:
+      case ProbeType::Fabric:
+      case ProbeType::Porosity: out.push_back(box_probe(pr)); break;
       default: out.push_back(0.0); break;  // the parser lets no SPH probe into a grain case
     }
   }
@@ -193,6 +285,17 @@ SnapshotData DemSimulation<D>::capture(int index) const {
     if (!io.dataset) return;
     s.fields.push_back(field_to_host(view, G_.n, io));
   });
+  // walls: point and velocity (restart state)
+  SnapshotField walls;
+  walls.name = "walls";
+  walls.cols = 6;
+  auto wh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), prm_.walls);
+  for (int k = 0; k < prm_.n_walls; ++k) {
+    for (int a = 0; a < 3; ++a) walls.real.push_back(wh(k).p[a]);
+    for (int a = 0; a < 3; ++a) walls.real.push_back(wh(k).u[a]);
+  }
+  s.tables.push_back(walls);
+  s.tables.push_back(contact_network());
   return s;
 }
 
@@ -210,6 +313,17 @@ void DemSimulation<D>::restore(const SnapshotData& s) {
     if (!f) throw InputError(std::string("the snapshot lacks the dataset '") + io.dataset + "' a grain restart needs");
     field_from_host(*f, G_.n, view);
   });
+  const SnapshotField* walls = s.table("walls");
+  if (!walls || walls->integer || walls->cols != 6 || int(walls->real.size()) != 6 * prm_.n_walls)
+    throw InputError("the snapshot's wall table does not match the case's " + std::to_string(prm_.n_walls) + " walls");
+  auto wh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), prm_.walls);
+  for (int k = 0; k < prm_.n_walls; ++k)
+    for (int a = 0; a < 3; ++a) {
+      wh(k).p[a] = walls->real[6 * k + a];
+      wh(k).u[a] = walls->real[6 * k + 3 + a];
+    }
+  Kokkos::deep_copy(prm_.walls, wh);
+  use_laws(case_.dem.preparation_end > 0 && s.time < case_.dem.preparation_end - 1e-12);
   // partner storage indices from their ids
   auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G_.id);
   std::map<int, int> where;
@@ -227,7 +341,55 @@ void DemSimulation<D>::restore(const SnapshotData& s) {
   link_partner_slots(G_);
   time_ = s.time;
   step_ = s.step;
-  prm_.time = Real(time_);
+  if (prm_.has_box) {  // the wall loads the servo reads were of the state the snapshot holds
+    auto lh = Kokkos::create_mirror_view(prm_.wall_load);
+    Kokkos::deep_copy(lh, 0.0);
+    Kokkos::deep_copy(prm_.wall_load, lh);
+  }
+}
+
+template <int D>
+SnapshotField DemSimulation<D>::contact_network() const {
+  // touching grain pairs: ids, normal and tangential force magnitudes, contact point
+  SnapshotField t;
+  t.name = "contacts";
+  t.cols = 7;
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G_.x);
+  auto r = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G_.radius);
+  auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G_.id);
+  auto nn = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G_.nn);
+  auto nbr = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G_.nbr);
+  auto up = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G_.first_upper);
+  auto po = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G_.pair_of);
+  auto pf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G_.pair_f);
+  for (int i = 0; i < G_.n; ++i)
+    for (int k = up(i); k < nn(i); ++k) {
+      const int j = nbr(i, k);
+      double d[3] = {0, 0, 0}, dist2 = 0;
+      for (int a = 0; a < D; ++a) {
+        d[a] = double(x(j, a)) - double(x(i, a));
+        if (prm_.periodic[a]) {
+          if (d[a] > 0.5 * prm_.length[a]) d[a] -= prm_.length[a];
+          else if (d[a] < -0.5 * prm_.length[a]) d[a] += prm_.length[a];
+        }
+        dist2 += d[a] * d[a];
+      }
+      const double dist = std::sqrt(dist2), reach = double(r(i)) + double(r(j));
+      if (dist >= reach) continue;
+      double fn = 0, f2 = 0;
+      for (int a = 0; a < D; ++a) {
+        const double f = pf(po(i, k), a);
+        fn -= f * d[a] / dist;
+        f2 += f * f;
+      }
+      const double la = double(r(i)) - 0.5 * (reach - dist);
+      t.real.push_back(Real(id(i)));
+      t.real.push_back(Real(id(j)));
+      t.real.push_back(Real(fn));
+      t.real.push_back(Real(std::sqrt(std::max(0.0, f2 - fn * fn))));
+      for (int a = 0; a < 3; ++a) t.real.push_back(Real(a < D ? double(x(i, a)) + la * d[a] / dist : 0.0));
+    }
+  return t;
 }
 
 template class DemSimulation<2>;

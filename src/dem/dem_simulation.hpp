@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "case/case.hpp"
+#include "dem/box_walls.hpp"
 #include "dem/dem_kernels.hpp"
 #include "dem/dem_params.hpp"
 #include "dem/grains.hpp"
@@ -43,12 +44,20 @@ class DemSimulation {
 
  private:
   void fail_on_bad_grain();
+  void use_laws(bool preparation);  // uploads the preparation or the final contact-law table
+  double box_length(int axis) const;
+  std::vector<double> wall_loads() const;  // elastic normal force on each wall (last control)
+  double box_probe(const ProbeSpec& pr);
+  SnapshotField contact_network() const;  // the snapshot's force-chain table
 
   Case case_;
   Grains<D> G_;
   DemParams prm_;
   CellGrid<D> grid_;
   GrainTableScratch old_;
+  std::vector<ContactLaw> laws_final_, laws_prep_, wall_laws_final_, wall_laws_prep_;
+  bool preparing_ = false;
+  bool moving_walls_ = false;
   double dt_ = 0, t_crit_ = 0, skin_ = 0;
   double time_ = 0;
   long step_ = 0;

@@ -94,6 +94,12 @@ const SnapshotField* SnapshotData::find(const std::string& name) const {
   return nullptr;
 }
 
+const SnapshotField* SnapshotData::table(const std::string& name) const {
+  for (const auto& f : tables)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
 const std::vector<Real>& SnapshotData::real(const std::string& name) const {
   const SnapshotField* f = find(name);
   return f && !f->integer ? f->real : no_reals;
@@ -121,6 +127,11 @@ void write_snapshot(const std::string& path, const SnapshotData& s) {
     for (const auto& f : s.fields) {
       if (f.integer) write_dataset(file, f.name.c_str(), f.ints, hsize_t(f.cols), H5T_NATIVE_INT);
       else write_dataset(file, f.name.c_str(), f.real, hsize_t(f.cols), real_type());
+    }
+    for (const auto& f : s.tables) {
+      const std::string name = "table_" + f.name;
+      if (f.integer) write_dataset(file, name.c_str(), f.ints, hsize_t(f.cols), H5T_NATIVE_INT);
+      else write_dataset(file, name.c_str(), f.real, hsize_t(f.cols), real_type());
     }
   } catch (...) {
     H5Fclose(file);
@@ -158,7 +169,13 @@ SnapshotData read_snapshot(const std::string& path) {
     }
     SnapshotField f;
     ok = read_field(file, name, f, why);
-    if (ok) s.fields.push_back(std::move(f));
+    const bool table = std::string(name).rfind("table_", 0) == 0;
+    if (ok && table) {
+      f.name = f.name.substr(6);
+      s.tables.push_back(std::move(f));
+    } else if (ok) {
+      s.fields.push_back(std::move(f));
+    }
   }
   H5Fclose(file);
   // every dataset one row per particle

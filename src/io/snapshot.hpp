@@ -30,6 +30,10 @@ struct SnapshotData {
   int index = 0;                 // snapshot number
   int escaped_soil = 0, escaped_fluid = 0;  // particles removed so far for leaving the domain
   std::vector<SnapshotField> fields;
+  // Tables with their own row count (not one row per particle), stored as datasets "table_NAME":
+  // the grains' wall state (restart) and contact network (force chains). Not shown by XDMF.
+  std::vector<SnapshotField> tables;
+  const SnapshotField* table(const std::string& name) const;
 
   const SnapshotField* find(const std::string& name) const;
   // A dataset's values, empty when the snapshot lacks it.

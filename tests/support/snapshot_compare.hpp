@@ -20,6 +20,11 @@ inline std::string snapshot_difference(const SnapshotData& a, const SnapshotData
   }
   for (const auto& g : b.fields)
     if (!a.find(g.name)) return g.name;
+  if (a.tables.size() != b.tables.size()) return "tables";
+  for (const auto& f : a.tables) {
+    const SnapshotField* g = b.table(f.name);
+    if (!g || g->integer != f.integer || g->cols != f.cols || g->real != f.real || g->ints != f.ints) return "table " + f.name;
+  }
   return "";
 }
 

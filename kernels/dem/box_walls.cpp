@@ -1,0 +1,96 @@
+#include "dem/box_walls.hpp"
+
+#include "dem/normal_force.hpp"
+#include "dem/vec3.hpp"
+
+namespace geosph {
+
+namespace {
+
+template <int D>
+struct WallLoads {
+  using value_type = double[];
+  unsigned value_count;
+  Grains<D> G;
+  DemParams p;
+
+  KOKKOS_INLINE_FUNCTION void init(double* s) const {
+    for (unsigned k = 0; k < value_count; ++k) s[k] = 0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(volatile double* s, const volatile double* o) const {
+    for (unsigned k = 0; k < value_count; ++k) s[k] += o[k];
+  }
+  KOKKOS_INLINE_FUNCTION void join(double* s, const double* o) const {
+    for (unsigned k = 0; k < value_count; ++k) s[k] += o[k];
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(int i, double* s) const {
+    const Vec3 xi = load3<D>(G.x, i);
+    const Real ri = G.radius(i);
+    for (int k = 0; k < p.n_walls; ++k) {
+      const WallPlane& w = p.walls(k);
+      const Real gap = dot(xi - DemParams::wall_point(w), vec3(w.n[0], w.n[1], w.n[2]));
+      if (gap >= ri) continue;
+      ContactLaw elastic = p.wall_laws(k * p.materials + G.mat(i));
+      elastic.beta_n = 0;
+      const NormalForce N = normal_force(elastic, ri - gap, Real(0), ri, G.m(i));
+      s[2 * k] += N.F;
+      s[2 * k + 1] += N.S;
+    }
+  }
+};
+}  // namespace
+
+void move_walls(const DemParams& p, double dt_d) {
+  if (p.n_walls == 0) return;
+  const Real dt = Real(dt_d);
+  const auto walls = p.walls;
+  Kokkos::parallel_for(
+      "geosph::dem::move_walls", Kokkos::RangePolicy<>(0, p.n_walls), KOKKOS_LAMBDA(int k) {
+        for (int a = 0; a < 3; ++a) walls(k).p[a] += walls(k).u[a] * dt;
+      });
+}
+
+template <int D>
+void control_walls(const Grains<D>& G, const DemParams& p, double t_d, double dt_d) {
+  if (!p.has_box || p.n_walls == 0) return;
+  Kokkos::parallel_reduce("geosph::dem::wall_loads", Kokkos::RangePolicy<>(0, G.n),
+                          WallLoads<D>{unsigned(2 * p.n_walls), G, p}, p.wall_load);
+  const auto walls = p.walls;
+  const auto box = p.box;
+  const auto load = p.wall_load;
+  const Real t = Real(t_d), dt = Real(dt_d);
+  Kokkos::parallel_for(
+      "geosph::dem::servo_walls", Kokkos::RangePolicy<>(0, 1), KOKKOS_LAMBDA(int) {
+        const BoxControl& b = box(0);
+        Real L[3] = {1, 1, 1};
+        for (int a = 0; a < D; ++a) L[a] = walls(b.wall[a][1]).p[a] - walls(b.wall[a][0]).p[a];
+        for (int a = 0; a < D; ++a) {
+          int mode = b.mode[a];
+          Real rate = b.strain_rate[a];
+          if (a == b.shear_axis && t >= b.shear_start) {
+            mode = BoxControl::StrainRate;
+            rate = b.shear_rate;
+          }
+          Real area = D == 2 ? b.depth : Real(1);
+          for (int c = 0; c < D; ++c)
+            if (c != a) area *= L[c];
+          for (int side = 0; side < 2; ++side) {
+            const int k = b.wall[a][side];
+            Real speed = 0;  // into the specimen
+            if (mode == BoxControl::StrainRate) {
+              speed = Real(0.5) * rate * L[a];
+            } else if (mode == BoxControl::Stress) {
+              const Real F = Real(load(2 * k)), K = Real(load(2 * k + 1));
+              speed = K > 0 ? b.gain * (b.stress[a] * area - F) / (K * dt) : b.max_speed;
+              speed = math::max(-b.max_speed, math::min(b.max_speed, speed));
+            }
+            for (int c = 0; c < 3; ++c) walls(k).u[c] = speed * walls(k).n[c];
+          }
+        }
+      });
+}
+
+template void control_walls<2>(const Grains<2>&, const DemParams&, double, double);
+template void control_walls<3>(const Grains<3>&, const DemParams&, double, double);
+
+}  // namespace geosph

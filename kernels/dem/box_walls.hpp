@@ -1,0 +1,16 @@
+// Moving walls of the grains: every wall advances by u dt each step; a box's walls then get their
+// next velocity from their control (dem/contact_law.hpp BoxControl). Launchers in box_walls.cpp.
+#pragma once
+#include "dem/dem_params.hpp"
+#include "dem/grains.hpp"
+
+namespace geosph {
+
+// p += u dt for every wall.
+void move_walls(const DemParams& p, double dt);
+// The elastic normal force and contact stiffness on each wall (into p.wall_load), then the box
+// walls' velocities for the next step at time t.
+template <int D>
+void control_walls(const Grains<D>& G, const DemParams& p, double t, double dt);
+
+}  // namespace geosph
