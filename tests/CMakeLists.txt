@@ -77,12 +77,17 @@ add_test(NAME cli_friction_floor_slides
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/sliding_block_check.py
                  --geosph $<TARGET_FILE:geosph> --out ${CMAKE_CURRENT_BINARY_DIR}/output/cli_friction_slides
                  25:15 40:15 60:15 25:5 25:0)
+# Biaxial test of grains (issue 14): dense dilates and peaks, loose contracts, one critical state
+# within 2 deg, sigma_3 held, inertial number below 1e-3 (tools/biaxial_check.py, about 1 min).
+add_test(NAME cli_dem_biaxial
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/biaxial_check.py --geosph $<TARGET_FILE:geosph>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/output/cli_dem_biaxial)
 # The set-up on a machine missing a package (fake dpkg-query and apt-get on PATH).
 add_test(NAME cli_bootstrap_missing_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bootstrap_missing_package.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR} ${Kokkos_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output/cli_bootstrap)
 set_tests_properties(cli_bad_input cli_thread_determinism cli_interrupt cli_sweep cli_friction_floor_holds
-                     cli_friction_floor_slides cli_bootstrap_missing_package PROPERTIES
+                     cli_friction_floor_slides cli_bootstrap_missing_package cli_dem_biaxial PROPERTIES
                      ENVIRONMENT "OMP_PROC_BIND=false" LABELS cli)
 # Quick tests (seconds each): what CI also runs in the float and debug presets.
 set_tests_properties(cli_bad_input cli_interrupt cli_bootstrap_missing_package PROPERTIES LABELS "cli;quick")

@@ -33,8 +33,9 @@ struct WallLoads {
       ContactLaw elastic = p.wall_laws(k * p.materials + G.mat(i));
       elastic.beta_n = 0;
       const NormalForce N = normal_force(elastic, ri - gap, Real(0), ri, G.m(i));
-      s[2 * k] += N.F;
-      s[2 * k + 1] += N.S;
+      s[3 * k] += N.F;
+      s[3 * k + 1] += N.S;
+      s[3 * k + 2] += N.S * dot(load3<D>(G.v, i), vec3(w.n[0], w.n[1], w.n[2]));
     }
   }
 };
@@ -54,7 +55,7 @@ template <int D>
 void control_walls(const Grains<D>& G, const DemParams& p, double t_d, double dt_d) {
   if (!p.has_box || p.n_walls == 0) return;
   Kokkos::parallel_reduce("geosph::dem::wall_loads", Kokkos::RangePolicy<>(0, G.n),
-                          WallLoads<D>{unsigned(2 * p.n_walls), G, p}, p.wall_load);
+                          WallLoads<D>{unsigned(3 * p.n_walls), G, p}, p.wall_load);
   const auto walls = p.walls;
   const auto box = p.box;
   const auto load = p.wall_load;
@@ -80,8 +81,10 @@ void control_walls(const Grains<D>& G, const DemParams& p, double t_d, double dt
             if (mode == BoxControl::StrainRate) {
               speed = Real(0.5) * rate * L[a];
             } else if (mode == BoxControl::Stress) {
-              const Real F = Real(load(2 * k)), K = Real(load(2 * k + 1));
-              speed = K > 0 ? b.gain * (b.stress[a] * area - F) / (K * dt) : b.max_speed;
+              // follow the grains it touches (their stiffness-weighted speed along the normal),
+              // plus a proportional correction of the force error
+              const Real F = Real(load(3 * k)), K = Real(load(3 * k + 1)), KV = Real(load(3 * k + 2));
+              speed = K > 0 ? (KV + b.gain * (b.stress[a] * area - F) / dt) / K : b.max_speed;
               speed = math::max(-b.max_speed, math::min(b.max_speed, speed));
             }
             for (int c = 0; c < 3; ++c) walls(k).u[c] = speed * walls(k).n[c];

@@ -8,8 +8,9 @@ namespace geosph {
 
 // p += u dt for every wall.
 void move_walls(const DemParams& p, double dt);
-// The elastic normal force and contact stiffness on each wall (into p.wall_load), then the box
-// walls' velocities for the next step at time t.
+// The elastic normal force, contact stiffness and stiffness-weighted grain speed on each wall (into
+// p.wall_load, 3 per wall), then the box walls' velocities for the next step at time t: a servo
+// wall follows the grains it touches and removes `gain` of its force error a step.
 template <int D>
 void control_walls(const Grains<D>& G, const DemParams& p, double t, double dt);
 

@@ -22,7 +22,7 @@ struct DemParams {
   Real local_damping = 0;      // Cundall's non-viscous damping coefficient (0: off)
   int has_box = 0;             // box[0] controls some of the walls
   Kokkos::View<BoxControl*> box;
-  Kokkos::View<double*> wall_load;  // per wall: elastic normal force and contact stiffness on it
+  Kokkos::View<double*> wall_load;  // per wall: elastic normal force, contact stiffness, stiffness x grain speed
 
   KOKKOS_INLINE_FUNCTION static Vec3 wall_point(const WallPlane& w) { return vec3(w.p[0], w.p[1], w.p[2]); }
 

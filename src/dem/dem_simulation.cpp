@@ -91,7 +91,7 @@ DemSimulation<D>::DemSimulation(const Case& c) : case_(c) {
     Kokkos::deep_copy(prm_.walls, wh);
     use_laws(c.dem.preparation_end > 0);
   }
-  prm_.wall_load = Kokkos::View<double*>("geosph::dem::wall_load", std::max(1, 2 * nw));
+  prm_.wall_load = Kokkos::View<double*>("geosph::dem::wall_load", std::max(1, 3 * nw));
   prm_.box = Kokkos::View<BoxControl*>("geosph::dem::box", 1);
   if (c.dem.box.active) {
     const GrainBoxSpec& b = c.dem.box;
@@ -210,7 +210,7 @@ template <int D>
 std::vector<double> DemSimulation<D>::wall_loads() const {
   auto lh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), prm_.wall_load);
   std::vector<double> out(prm_.n_walls);
-  for (int k = 0; k < prm_.n_walls; ++k) out[k] = lh(2 * k);
+  for (int k = 0; k < prm_.n_walls; ++k) out[k] = lh(3 * k);
   return out;
 }
 
