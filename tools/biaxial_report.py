@@ -1,5 +1,7 @@
 #!/usr/bin/env python3
-"""Biaxial test report from a GeoSPH output folder (cases/dem/biaxial_2d.toml).
+"""Biaxial (2D) or triaxial (3D) test report from a GeoSPH output folder (cases/dem/biaxial_2d.toml,
+cases/dem/triaxial_3d.toml; probes height, width, [depth], sigma_axial, sigma_lateral, coordination,
+fabric_lateral, fabric_axial, porosity).
 
 Writes OUT/biaxial.csv (axial strain, mobilised friction angle, volumetric strain, mechanical
 coordination number, fabric anisotropy) and OUT/biaxial.png, and prints the peak and critical-state
@@ -36,12 +38,15 @@ def curves(p, t0):
     keep = [k for k, t in enumerate(p["time"]) if t >= t0 - 1e-9]
     col = lambda name: [p[name][k] for k in keep]
     H, W = col("height"), col("width")
+    Dp = col("depth") if "depth" in p else [1.0] * len(H)  # 3D: the third edge of the box
     e1 = [-(h - H[0]) / H[0] for h in H]
     e3 = [-(w - W[0]) / W[0] for w in W]
-    ev = [-(h * w - H[0] * W[0]) / (H[0] * W[0]) for h, w in zip(H, W)]
+    V0 = H[0] * W[0] * Dp[0]
+    ev = [-(h * w * dd - V0) / V0 for h, w, dd in zip(H, W, Dp)]
     s1, s3 = col("sigma_axial"), col("sigma_lateral")
     phi = [math.degrees(math.asin(max(-1.0, min(1.0, (a - b) / (a + b))))) for a, b in zip(s1, s3)]
-    fab = [(y - x) / (y + x) if y + x > 0 else 0.0 for x, y in zip(col("fabric_xx"), col("fabric_yy"))]
+    lat, axl = ("fabric_lateral", "fabric_axial") if "fabric_axial" in p else ("fabric_xx", "fabric_yy")
+    fab = [(y - x) / (y + x) if y + x > 0 else 0.0 for x, y in zip(col(lat), col(axl))]
     return dict(time=col("time"), e1=e1, e3=e3, ev=ev, phi=phi, s1=s1, s3=s3, Z=col("coordination"),
                 fabric=fab, porosity=col("porosity"))
 
@@ -197,7 +202,7 @@ def main(argv=None):
         ax[1, 0].plot(c["e1"], c["Z"])
         ax[1, 0].set_ylabel("mechanical coordination number")
         ax[1, 1].plot(c["e1"], c["fabric"])
-        ax[1, 1].set_ylabel("fabric anisotropy (F_yy - F_xx)/(F_yy + F_xx)")
+        ax[1, 1].set_ylabel("fabric anisotropy (F_axial - F_lat)/(F_axial + F_lat)")
         for x in ax.flat:
             x.set_xlabel("axial strain")
             x.grid(alpha=0.3)

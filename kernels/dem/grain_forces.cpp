@@ -4,7 +4,7 @@
 //   grain_sums: each grain sums its pairs' entries (through pair_of) in id order, then walls and
 //     gravity.
 // No atomics; the order of every sum is fixed by the ids, so any thread count gives the same bits.
-// (Evaluating each pair from both sides in one pass instead ran 1.6x slower: bench/README.md.)
+// (Evaluating each pair from both sides in one pass is simpler, and slower: bench/README.md.)
 #include "dem/contact_pair.hpp"
 #include "dem/dem_kernels.hpp"
 
