@@ -1,5 +1,6 @@
 #include "dem/box_walls.hpp"
 
+#include "dem/array_sum.hpp"
 #include "dem/normal_force.hpp"
 #include "dem/vec3.hpp"
 
@@ -8,21 +9,10 @@ namespace geosph {
 namespace {
 
 template <int D>
-struct WallLoads {
-  using value_type = double[];
-  unsigned value_count;
+struct WallLoads : ArraySum {
   Grains<D> G;
   DemParams p;
-
-  KOKKOS_INLINE_FUNCTION void init(double* s) const {
-    for (unsigned k = 0; k < value_count; ++k) s[k] = 0;
-  }
-  KOKKOS_INLINE_FUNCTION void join(volatile double* s, const volatile double* o) const {
-    for (unsigned k = 0; k < value_count; ++k) s[k] += o[k];
-  }
-  KOKKOS_INLINE_FUNCTION void join(double* s, const double* o) const {
-    for (unsigned k = 0; k < value_count; ++k) s[k] += o[k];
-  }
+  WallLoads(const Grains<D>& g, const DemParams& q) : ArraySum{unsigned(3 * q.n_walls)}, G(g), p(q) {}
   KOKKOS_INLINE_FUNCTION void operator()(int i, double* s) const {
     const Vec3 xi = load3<D>(G.x, i);
     const Real ri = G.radius(i);
@@ -55,7 +45,7 @@ template <int D>
 void control_walls(const Grains<D>& G, const DemParams& p, double t_d, double dt_d) {
   if (!p.has_box || p.n_walls == 0) return;
   Kokkos::parallel_reduce("geosph::dem::wall_loads", Kokkos::RangePolicy<>(0, G.n),
-                          WallLoads<D>{unsigned(3 * p.n_walls), G, p}, p.wall_load);
+                          WallLoads<D>(G, p), p.wall_load);
   const auto walls = p.walls;
   const auto box = p.box;
   const auto load = p.wall_load;
@@ -68,9 +58,13 @@ void control_walls(const Grains<D>& G, const DemParams& p, double t_d, double dt
         for (int a = 0; a < D; ++a) {
           int mode = b.mode[a];
           Real rate = b.strain_rate[a];
-          if (a == b.shear_axis && t >= b.shear_start) {
-            mode = BoxControl::StrainRate;
-            rate = b.shear_rate;
+          if (b.shear_axis >= 0 && t >= b.shear_start) {
+            if (a == b.shear_axis) {
+              mode = BoxControl::StrainRate;
+              rate = b.shear_rate;
+            } else if (b.lateral_held) {
+              mode = BoxControl::Held;
+            }
           }
           Real area = D == 2 ? b.depth : Real(1);
           for (int c = 0; c < D; ++c)

@@ -46,7 +46,8 @@ struct WallPlane {
 
 // Walls of a box specimen (lab tests), controlled per axis: held, a servo to a normal stress
 // (the gain from the contact stiffness on the wall, as Yade's triaxial controller), or a strain
-// rate; from shear_start one axis switches to the shear strain rate. Stresses compressive positive.
+// rate; from shear_start one axis switches to the shear strain rate (and the others, optionally, to
+// held: one-dimensional compression). Stresses compressive positive.
 struct BoxControl {
   enum Mode : int { Held = 0, Stress = 1, StrainRate = 2 };
   int wall[3][2] = {{-1, -1}, {-1, -1}, {-1, -1}};  // walls (low, high side) of each axis
@@ -55,6 +56,7 @@ struct BoxControl {
   Real strain_rate[3] = {0, 0, 0};  // 1/s, positive shortens the axis
   int shear_axis = -1;
   Real shear_rate = 0, shear_start = 0;
+  int lateral_held = 0;  // 1: from shear_start the other axes are held (one-dimensional compression)
   Real gain = 0.5;       // fraction of the force error the servo removes in a step
   Real max_speed = 0;    // cap on a servo wall's speed (m/s)
   Real depth = 1;        // 2D: out-of-plane thickness of the disks (m)

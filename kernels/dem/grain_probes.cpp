@@ -1,5 +1,6 @@
 // Totals over the grains for probes: energies, contact counts (from the current overlaps) and
 // the forces of the unbalanced-force ratio. One reduction of an array of sums.
+#include "dem/array_sum.hpp"
 #include "dem/dem_kernels.hpp"
 #include "dem/normal_force.hpp"
 #include "dem/vec3.hpp"
@@ -10,21 +11,10 @@ namespace {
 constexpr int n_totals = 8;
 
 template <int D>
-struct TotalsFunctor {
-  using value_type = double[];
-  unsigned value_count = n_totals;
+struct TotalsFunctor : ArraySum {
   Grains<D> G;
   DemParams p;
-
-  KOKKOS_INLINE_FUNCTION void init(double* s) const {
-    for (int k = 0; k < n_totals; ++k) s[k] = 0;
-  }
-  KOKKOS_INLINE_FUNCTION void join(volatile double* s, const volatile double* o) const {
-    for (int k = 0; k < n_totals; ++k) s[k] += o[k];
-  }
-  KOKKOS_INLINE_FUNCTION void join(double* s, const double* o) const {
-    for (int k = 0; k < n_totals; ++k) s[k] += o[k];
-  }
+  TotalsFunctor(const Grains<D>& g, const DemParams& q) : ArraySum{n_totals}, G(g), p(q) {}
   KOKKOS_INLINE_FUNCTION void operator()(int i, double* s) const {
     const Vec3 v = load3<D>(G.v, i), w = load_spin<D>(G.w, i), f = load3<D>(G.f, i);
     s[0] += 0.5 * G.m(i) * dot(v, v);
@@ -66,21 +56,10 @@ struct TotalsFunctor {
 constexpr int n_tensors = 14;
 
 template <int D>
-struct TensorsFunctor {
-  using value_type = double[];
-  unsigned value_count = n_tensors;
+struct TensorsFunctor : ArraySum {
   Grains<D> G;
   DemParams p;
-
-  KOKKOS_INLINE_FUNCTION void init(double* s) const {
-    for (int k = 0; k < n_tensors; ++k) s[k] = 0;
-  }
-  KOKKOS_INLINE_FUNCTION void join(volatile double* s, const volatile double* o) const {
-    for (int k = 0; k < n_tensors; ++k) s[k] += o[k];
-  }
-  KOKKOS_INLINE_FUNCTION void join(double* s, const double* o) const {
-    for (int k = 0; k < n_tensors; ++k) s[k] += o[k];
-  }
+  TensorsFunctor(const Grains<D>& g, const DemParams& q) : ArraySum{n_tensors}, G(g), p(q) {}
   // symmetric part of a (x) b into s[0..5]
   KOKKOS_INLINE_FUNCTION static void add_sym(double* s, const Vec3& a, const Vec3& b) {
     s[0] += a[0] * b[0];
@@ -136,7 +115,7 @@ GrainTensors grain_tensors(const Grains<D>& G, const DemParams& p) {
   double s[n_tensors] = {0};
   if (G.n > 0)
     Kokkos::parallel_reduce("geosph::dem::grain_tensors", Kokkos::RangePolicy<>(0, G.n),
-                            TensorsFunctor<D>{n_tensors, G, p}, s);
+                            TensorsFunctor<D>(G, p), s);
   GrainTensors t;
   for (int k = 0; k < 6; ++k) {
     t.love_weber[k] = s[k];
@@ -155,7 +134,7 @@ GrainTotals grain_totals(const Grains<D>& G, const DemParams& p) {
   double s[n_totals] = {0, 0, 0, 0, 0, 0, 0, 0};
   if (G.n > 0)
     Kokkos::parallel_reduce("geosph::dem::grain_totals", Kokkos::RangePolicy<>(0, G.n),
-                            TotalsFunctor<D>{n_totals, G, p}, s);
+                            TotalsFunctor<D>(G, p), s);
   GrainTotals t;
   t.kinetic = s[0];
   t.rotational = s[1];

@@ -296,12 +296,7 @@ void read_probes(Section& root, Case& c) {
     } else if (type == "stress") {
       s.type = ProbeType::Stress;
       s.point = p.numbers("point", c.dimension);
-      const std::string comp = p.text("component");
-      const char* names[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
-      s.component = -1;
-      for (int k = 0; k < 6; ++k)
-        if (comp == names[k]) s.component = k;
-      if (s.component < 0) p.fail("component", "must be one of xx, yy, zz, xy, xz, yz");
+      s.component = read_tensor_component(p);
       if (c.soils.empty()) p.fail("type", "stress probes need a soil material");
     } else if (type == "surface") {
       s.type = ProbeType::Surface;

@@ -130,6 +130,9 @@ void read_grain_box(Section& r, Case& c, const std::string& name) {
     if (b.shear_axis < 0 || b.shear_axis >= D) r.fail("shear_axis", "must be 0 .. dimension - 1");
     b.shear_rate = r.number("shear_strain_rate");
     if (!(b.shear_rate > 0)) r.fail("shear_strain_rate", "must be > 0 (1/s, compression)");
+    const std::string lat = r.text("shear_lateral", "stress");
+    if (lat == "fixed") b.lateral_held = true;
+    else if (lat != "stress") r.fail("shear_lateral", "must be \"stress\" (the other axes keep their control) or \"fixed\" (held: one-dimensional compression)");
   }
   // its walls: planes on each face, normals inward
   for (int a = 0; a < D; ++a)
@@ -284,12 +287,7 @@ bool read_grain_probe(Section& p, const std::string& type, const Case& c, ProbeS
     if (s.side != 0 && s.side != 1) p.fail("side", "must be 0 (the low wall) or 1 (the high wall)");
   }
   if (s.type == ProbeType::LoveWeber || s.type == ProbeType::Fabric) {
-    const std::string comp = p.text("component");
-    const char* names[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
-    s.component = -1;
-    for (int k = 0; k < 6; ++k)
-      if (comp == names[k]) s.component = k;
-    if (s.component < 0) p.fail("component", "must be one of xx, yy, zz, xy, xz, yz");
+    s.component = read_tensor_component(p);
   }
   return true;
 }

@@ -69,6 +69,7 @@ struct GrainBoxSpec {
   std::vector<double> strain_rate;   // 1/s, positive shortens
   int shear_axis = -1;               // from [dem] preparation_end this axis runs at shear_strain_rate
   double shear_rate = 0;
+  bool lateral_held = false;         // shear_lateral = "fixed": the other axes held during the shear
   double gain = 0.5;
   double max_speed = 0;              // m/s
 };

@@ -237,4 +237,12 @@ void Section::finish() {
   }
 }
 
+int read_tensor_component(Section& s) {
+  const std::string comp = s.text("component");
+  const char* names[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+  for (int k = 0; k < 6; ++k)
+    if (comp == names[k]) return k;
+  s.fail("component", "must be one of xx, yy, zz, xy, xz, yz");
+}
+
 }  // namespace geosph

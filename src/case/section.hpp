@@ -59,4 +59,7 @@ class Section {
   std::set<std::string> valid_;
 };
 
+// key `component` of a probe: xx yy zz xy xz yz -> 0 .. 5 (the stress storage order)
+int read_tensor_component(Section& s);
+
 }  // namespace geosph

@@ -105,6 +105,7 @@ DemSimulation<D>::DemSimulation(const Case& c) : case_(c) {
     }
     bc.shear_axis = b.shear_axis;
     bc.shear_rate = Real(b.shear_rate);
+    bc.lateral_held = b.lateral_held ? 1 : 0;
     bc.shear_start = Real(c.dem.preparation_end);
     bc.gain = Real(b.gain);
     bc.max_speed = Real(b.max_speed);
