@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 namespace geosph {
 
@@ -57,13 +59,18 @@ double damping_ratio(double e, bool hertz, bool clip) {
   const double l = std::log(e);
   const double beta = -l / std::sqrt(l * l + M_PI * M_PI);
   if (!clip) return beta;
+  // each material pair asks again (final and preparation laws, grains and walls): remember
+  static std::map<std::pair<double, bool>, double> known;
+  const auto key = std::make_pair(e, hertz);
+  const auto hit = known.find(key);
+  if (hit != known.end()) return hit->second;
   double lo = beta, hi = beta;  // clipping returns more: more damping is needed
   while (restitution_of(hi, hertz, true) > e && hi < 1e3) hi *= 2;
-  for (int it = 0; it < 60; ++it) {
+  for (int it = 0; it < 40; ++it) {  // 1e-12 of the bracket
     const double mid = 0.5 * (lo + hi);
     (restitution_of(mid, hertz, true) > e ? lo : hi) = mid;
   }
-  return 0.5 * (lo + hi);
+  return known[key] = 0.5 * (lo + hi);
 }
 
 ContactLaw make_contact_law(const Case& c, int p, int q, bool preparation) {

@@ -26,22 +26,40 @@ struct GrainState {
   double x[3] = {0, 0, 0}, v[3] = {0, 0, 0}, w[3] = {0, 0, 0}, f[3] = {0, 0, 0};
 };
 
+// Reads grains back each step through host mirrors made once (tests step thousands of times;
+// a mirror allocated per read made the sanitizer build crawl).
 template <int D>
-GrainState grain_state(DemSimulation<D>& sim, int i) {
-  Grains<D>& G = sim.grains();
-  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G.x);
-  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G.v);
-  auto w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G.w);
-  auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G.f);
-  GrainState s;
-  for (int a = 0; a < D; ++a) {
-    s.x[a] = x(i, a);
-    s.v[a] = v(i, a);
-    s.f[a] = f(i, a);
+class GrainReader {
+ public:
+  explicit GrainReader(DemSimulation<D>& sim)
+      : sim_(sim),
+        x_(Kokkos::create_mirror_view(sim.grains().x)),
+        v_(Kokkos::create_mirror_view(sim.grains().v)),
+        w_(Kokkos::create_mirror_view(sim.grains().w)),
+        f_(Kokkos::create_mirror_view(sim.grains().f)) {}
+  GrainState operator()(int i) {
+    const Grains<D>& G = sim_.grains();
+    Kokkos::deep_copy(x_, G.x);
+    Kokkos::deep_copy(v_, G.v);
+    Kokkos::deep_copy(w_, G.w);
+    Kokkos::deep_copy(f_, G.f);
+    GrainState s;
+    for (int a = 0; a < D; ++a) {
+      s.x[a] = x_(i, a);
+      s.v[a] = v_(i, a);
+      s.f[a] = f_(i, a);
+    }
+    if (D == 3) for (int a = 0; a < 3; ++a) s.w[a] = w_(i, a);
+    else s.w[2] = w_(i, 0);
+    return s;
   }
-  if (D == 3) for (int a = 0; a < 3; ++a) s.w[a] = w(i, a);
-  else s.w[2] = w(i, 0);
-  return s;
-}
+
+ private:
+  DemSimulation<D>& sim_;
+  typename Kokkos::View<Real* [D]>::HostMirror x_;
+  typename Kokkos::View<Real* [D]>::HostMirror v_;
+  typename Kokkos::View<Real* [Grains<D>::W]>::HostMirror w_;
+  typename Kokkos::View<Real* [D]>::HostMirror f_;
+};
 
 }  // namespace geosph

@@ -86,11 +86,12 @@ TEST(DemImpact, ChungOoiTest1TwoSpheres) {
                            "[contacts.glass]\nrestitution = 1.0\nfriction = 0.0\n";
   DemSimulation<3> sim(dem_case_from_text("chung_ooi_1", text));
   sim.initialise();
+  GrainReader<3> read(sim);
   Impact got;
   double t_in = -1, t_out = -1, prev_overlap = -1e-4;
   for (int step = 0; step < 2000 && t_out < 0; ++step) {
     sim.advance(dt);
-    const GrainState a = grain_state(sim, 0), b = grain_state(sim, 1);
+    const GrainState a = read(0), b = read(1);
     const double overlap = 2 * R - (b.x[0] - a.x[0]);
     got.overlap = std::max(got.overlap, overlap);
     got.force = std::max(got.force, std::fabs(a.f[0]));
@@ -124,11 +125,12 @@ TEST(DemImpact, ChungOoiTest1AcrossAPeriodicBoundary) {
   text.replace(text.find("max = [1.0, 1.0, 1.0]"), 21, "max = [0.05, 1.0, 1.0]\nperiodic = [true, false, false]");
   DemSimulation<3> sim(dem_case_from_text("periodic_impact", text));
   sim.initialise();
+  GrainReader<3> read(sim);
   double overlap_max = 0, force_max = 0;
   bool wrapped = false;
   for (int step = 0; step < 1200; ++step) {
     sim.advance(dt);
-    const GrainState a = grain_state(sim, 0), b = grain_state(sim, 1);
+    const GrainState a = read(0), b = read(1);
     double d = b.x[0] - a.x[0];
     if (d > 0.5 * L) d -= L;
     if (d < -0.5 * L) d += L;
@@ -140,7 +142,7 @@ TEST(DemImpact, ChungOoiTest1AcrossAPeriodicBoundary) {
   EXPECT_TRUE(wrapped) << "grain a must cross the boundary";
   EXPECT_NEAR(overlap_max / h.overlap, 1, 0.01);
   EXPECT_NEAR(force_max / h.force, 1, 0.01);
-  EXPECT_NEAR(grain_state(sim, 1).v[0] / v, 1, 0.01) << "b rebounds at the impact speed";
+  EXPECT_NEAR(read(1).v[0] / v, 1, 0.01) << "b rebounds at the impact speed";
 }
 
 // One sphere dropped on a rigid plane z = 0 at speed v, with restitution e (clipped or not).
@@ -159,11 +161,12 @@ Impact sphere_on_plane(const std::string& tag, double R, double E, double nu, do
                            "normal = [0.0, 0.0, 1.0]\n" + k.str();
   DemSimulation<3> sim(dem_case_from_text(tag, text));
   sim.initialise();
+  GrainReader<3> read(sim);
   Impact got;
   double t_in = -1, t_out = -1, prev = -1e-3 * R;
   for (int step = 0; step < 5000 && t_out < 0; ++step) {
     sim.advance(dt);
-    const GrainState a = grain_state(sim, 0);
+    const GrainState a = read(0);
     const double overlap = R - a.x[2];
     got.overlap = std::max(got.overlap, overlap);
     got.force = std::max(got.force, a.f[2]);
@@ -172,7 +175,7 @@ Impact sphere_on_plane(const std::string& tag, double R, double E, double nu, do
     prev = overlap;
   }
   for (int step = 0; step < 50; ++step) sim.advance(dt);  // clear of the plane
-  const GrainState a = grain_state(sim, 0);
+  const GrainState a = read(0);
   got.duration = t_out - t_in;
   got.rebound = a.v[2] / v;
   if (spin) {
@@ -249,8 +252,8 @@ void rigid_rotation(int axis_of_preload) {
   const double F0 = std::hypot(f(0, 1), f(0, 2));
   ASSERT_GT(F0, 0);
   // then rotate the pair rigidly about z at Omega: positions, velocities Omega x r, spins Omega
-  const double Omega = 50.0;
-  const int steps = 40000;  // 50 urad a step, 2 rad in all
+  const double Omega = 500.0;
+  const int steps = 4000;  // 0.5 mrad a step, 2 rad in all
   for (int k = 1; k <= steps; ++k) {
     const double th = Omega * k * dt, c = std::cos(th), s = std::sin(th);
     for (int i = 0; i < 2; ++i) {

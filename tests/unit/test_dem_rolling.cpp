@@ -63,13 +63,14 @@ void sliding_to_rolling(double mu) {
   std::ostringstream k;
   k << "restitution = 0.5\nfriction = " << mu << "\n";
   DemSimulation<D> sim = on_plane<D>(D == 3 ? "slide_roll_3d" : "slide_roll_2d", v0, 0.0, k.str());
+  GrainReader<D> read(sim);
   const double t_expect = D == 3 ? 2 * v0 / (7 * mu * g) : v0 / (3 * mu * g);
   const double v_expect = D == 3 ? 5 * v0 / 7 : 2 * v0 / 3;
-  double t_star = -1, v_star = 0, prev = slip<D>(grain_state(sim, 0)), t_prev = 0, v_prev = v0;
+  double t_star = -1, v_star = 0, prev = slip<D>(read(0)), t_prev = 0, v_prev = v0;
   while (sim.time() < 2 * t_expect && t_star < 0) {
     const double dt = sim.next_dt();
     sim.advance(dt);
-    const GrainState s = grain_state(sim, 0);
+    const GrainState s = read(0);
     const double sl = slip<D>(s);
     if (sl <= 0) {  // the slip reached zero: interpolate the moment
       const double f = prev / (prev - sl);
@@ -86,7 +87,7 @@ void sliding_to_rolling(double mu) {
   EXPECT_NEAR(v_star / v_expect, 1, 0.01) << "rolling speed " << v_star << ", expected " << v_expect;
   // and it then rolls on without slipping (no rolling resistance): the speed stays
   for (int k = 0; k < 200; ++k) sim.advance(sim.next_dt());
-  EXPECT_NEAR(grain_state(sim, 0).v[0] / v_expect, 1, 0.01);
+  EXPECT_NEAR(read(0).v[0] / v_expect, 1, 0.01);
 }
 
 TEST(DemRolling, SphereSlidesToRolling) { sliding_to_rolling<3>(0.3); }
@@ -99,12 +100,13 @@ void rolling_stop(double mu_r) {
   std::ostringstream k;
   k << "restitution = 0.5\nfriction = 0.5\nrolling = \"constant_torque\"\nrolling_friction = " << mu_r << "\n";
   DemSimulation<D> sim = on_plane<D>(D == 3 ? "roll_stop_3d" : "roll_stop_2d", v0, w0, k.str());
+  GrainReader<D> read(sim);
   const double d_expect = D == 3 ? 7 * v0 * v0 / (10 * mu_r * g) : 3 * v0 * v0 / (4 * mu_r * g);
-  const double x0 = grain_state(sim, 0).x[0];
+  const double x0 = read(0).x[0];
   double stop = -1, x_prev = x0, v_prev = v0;
   while (sim.time() < 5 && stop < 0) {
     sim.advance(sim.next_dt());
-    const GrainState s = grain_state(sim, 0);
+    const GrainState s = read(0);
     if (s.v[0] <= 0) stop = x_prev + (s.x[0] - x_prev) * v_prev / (v_prev - s.v[0]) - x0;
     x_prev = s.x[0];
     v_prev = s.v[0];
@@ -122,9 +124,10 @@ double incline_travel(double theta_deg, double mu_r) {
   std::ostringstream k;
   k << "restitution = 0.5\nfriction = 0.8\nrolling = \"epsd\"\nrolling_friction = " << mu_r << "\n";
   DemSimulation<3> sim = on_plane<3>("incline", 0.0, 0.0, k.str(), theta_deg);
-  const double x0 = grain_state(sim, 0).x[0];
+  GrainReader<3> read(sim);
+  const double x0 = read(0).x[0];
   while (sim.time() < 0.5) sim.advance(sim.next_dt());
-  return grain_state(sim, 0).x[0] - x0;
+  return read(0).x[0] - x0;
 }
 
 TEST(DemRolling, SphereOnInclineHoldsIffTanThetaBelowMuR) {
