@@ -67,7 +67,7 @@ struct Grains {
     for_each_field([&](const char* label, auto& view, FieldIo) {
       using V = std::decay_t<decltype(view)>;
       if constexpr (int(V::rank_dynamic) == 2) {
-        view = V(std::string(label), cap, columns(label));
+        view = V(std::string(label), cap, columns(&view));
       } else {
         view = V(std::string(label), cap);
       }
@@ -75,13 +75,14 @@ struct Grains {
   }
 
  private:
-  // Column counts of the tables whose width is known at run time only.
-  int columns(const std::string& label) const {
-    if (label == "geosph::dem::nbr" || label == "geosph::dem::nbr_id" || label == "geosph::dem::pair_of") return slots;
-    if (label == "geosph::dem::hist_t") return slots * D;
-    if (label == "geosph::dem::hist_r") return slots * W;
-    if (label == "geosph::dem::wall_t") return (walls > 0 ? walls : 1) * D;
-    return (walls > 0 ? walls : 1) * W;  // wall_r
+  // Column counts of the tables whose width is known at run time only (host, at allocation).
+  int columns(const void* table) const {
+    const int wk = walls > 0 ? walls : 1;
+    if (table == &hist_t) return slots * D;
+    if (table == &hist_r) return slots * W;
+    if (table == &wall_t) return wk * D;
+    if (table == &wall_r) return wk * W;
+    return slots;  // nbr, nbr_id, pair_of
   }
 
   // Snapshot datasets are the state a restart needs; nbr is rebuilt from nbr_id.
