@@ -2,8 +2,10 @@
 // spacing chosen to give about the requested particle count, 200 steps into the collapse.
 #pragma once
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "case/case.hpp"
 #include "sim/simulation.hpp"
@@ -17,10 +19,12 @@ namespace geosph::bench {
 
 // A case from cases/ at dp = LENGTH / n, 200 steps in: a moving, slightly disordered state
 // measures the branchy neighbour loop honestly (a perfect lattice flatters branch prediction).
+// GEOSPH_BENCH_SET="KEY=VALUE" adds one case setting for A/B runs (e.g. sph.neighbour_skin=0).
 template <int D>
 std::unique_ptr<Simulation<D>> started(const std::string& case_name, const std::string& length, double n) {
-  const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/" + case_name,
-                           {"dp=" + length + "/" + std::to_string(int(std::round(n)))});
+  std::vector<std::string> sets = {"dp=" + length + "/" + std::to_string(int(std::round(n)))};
+  if (const char* extra = std::getenv("GEOSPH_BENCH_SET")) sets.push_back(extra);
+  const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/" + case_name, sets);
   auto sim = std::make_unique<Simulation<D>>(c);
   sim->initialise();
   for (int k = 0; k < 200; ++k) sim->advance(sim->next_dt());

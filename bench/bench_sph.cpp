@@ -23,6 +23,22 @@ void BM_NeighbourBuild(benchmark::State& state) {
   state.counters["particles"] = P.n;
 }
 
+// The Verlet rows (support + skin) of every particle: a cell list, a counting and a filling scan.
+template <int D>
+void BM_VerletRows(benchmark::State& state) {
+  auto sim = dam_break<D>(int(state.range(0)));
+  auto& P = sim->particle_views();
+  for (auto _ : state) {
+    build_verlet_rows(sim->grid(), P.x_list, P.x, P.n);
+    Kokkos::fence();
+  }
+  state.SetItemsProcessed(state.iterations() * P.n);
+  state.counters["particles"] = P.n;
+  int entries = 0;
+  Kokkos::deep_copy(entries, Kokkos::subview(sim->grid().row_start, P.n));
+  state.counters["row entries/particle"] = double(entries) / P.n;
+}
+
 template <int D>
 void BM_FluidRates(benchmark::State& state) {
   auto sim = dam_break<D>(int(state.range(0)));
@@ -66,10 +82,12 @@ void BM_FullStep(benchmark::State& state) {
 }
 
 BENCHMARK_TEMPLATE(BM_NeighbourBuild, 2) GEOSPH_SIZES_2D;
+BENCHMARK_TEMPLATE(BM_VerletRows, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_FluidRates, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_AdamiWalls, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_FullStep, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_NeighbourBuild, 3) GEOSPH_SIZES_3D;
+BENCHMARK_TEMPLATE(BM_VerletRows, 3) GEOSPH_SIZES_3D;
 BENCHMARK_TEMPLATE(BM_FluidRates, 3) GEOSPH_SIZES_3D;
 BENCHMARK_TEMPLATE(BM_FullStep, 3) GEOSPH_SIZES_3D;
 

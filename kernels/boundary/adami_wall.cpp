@@ -27,7 +27,12 @@ struct AdamiWall {
     Vec<D> sumGrad = Vec<D>::zero();  // points from the wall into the fluid / soil
     Vec<D> sumGradWall = Vec<D>::zero();  // along the wall's own normal (the wall's geometry)
     SymTensor sumSigW = SymTensor::zero();
-    grid.for_each_neighbour(x_w, w, [&](int j, const Vec<D>& r_wj, Real r) GEOSPH_INLINE_LAMBDA {
+    // A wall whose Verlet row holds only walls has no fluid or soil in reach until the rows are
+    // rebuilt: its sums stay zero, so its loop (the costly part) is skipped.
+    bool reach = !(w < grid.rows);
+    for (int k = reach ? 0 : grid.row_start(w), end = reach ? 0 : grid.row_start(w + 1); k < end && !reach; ++k)
+      reach = P.kind(grid.row_nbr(k)) != int(Kind::Wall);
+    if (reach) grid.for_each_neighbour(x_w, w, [&](int j, const Vec<D>& r_wj, Real r) GEOSPH_INLINE_LAMBDA {
       const int kind_j = P.kind(j);
       if (kind_j == int(Kind::Wall)) {
         // the wall's geometric volume, not m / rho: this pass writes the walls' rho

@@ -9,6 +9,7 @@ struct FieldIo {
   enum class Shown : int { No, Geometry, Scalar, Vector, Tensor6 };
   const char* dataset = nullptr;
   Shown shown = Shown::No;
+  bool optional = false;  // a restart without it still runs (recomputed; not bit-identical)
 };
 
 }  // namespace geosph

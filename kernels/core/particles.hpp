@@ -57,6 +57,7 @@ struct Particles {
   VectorView<D> coupling_force;  // soil and water: the interaction force (N) of the last evaluation
   ScalarView water_weight;  // soil: sum over water of V_j W, the normalisation of its spread
   VectorView<D> grad_p;     // water: the pressure gradient its momentum equation used, last evaluation
+  VectorView<D> x_list;     // positions at the last build of the Verlet rows (a restart rebuilds them)
   int n = 0;          // particles in use
   int n_wall = 0;     // walls are [0, n_wall), soil [n_wall, n_wall + n_soil), fluid after
   int n_soil = 0;
@@ -109,6 +110,7 @@ struct Particles {
     f("geosph::p", P.p, FieldIo{"pressure", S::Scalar});
     f("geosph::mat", P.mat, FieldIo{"material", S::Scalar});
     f("geosph::kind", P.kind, FieldIo{"kind", S::Scalar});
+    f("geosph::x_list", P.x_list, FieldIo{"list_position", S::No, true});
     if (P.soil_fields) {
       f("geosph::sigma", P.sigma, FieldIo{"stress", S::Tensor6});
       f("geosph::sigma0", P.sigma0, FieldIo{});

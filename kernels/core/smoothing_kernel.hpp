@@ -48,18 +48,21 @@ struct SmoothingKernel {
   }
 
   // dW/dr divided by r, so that grad_i W_ij = (x_i - x_j) * dWdr_over_r(r); finite at r -> 0.
+  // Selects, no early returns: the fluid's row loop vectorises through it.
   KOKKOS_INLINE_FUNCTION Real dWdr_over_r(Real r) const {
     const Real q = r * inv_h;
-    if (q >= Real(2)) return 0;
     const Real s = sigma * inv_h * inv_h;
+    Real v;
     if (type == KernelType::CubicSpline) {
-      if (q < Real(1)) return s * (Real(-3) + Real(2.25) * q);
       const Real t = Real(2) - q;
-      return q > Real(0) ? s * Real(-0.75) * t * t / q : Real(0);
+      const Real outer = q > Real(0) ? s * Real(-0.75) * t * t / (q > Real(0) ? q : Real(1)) : Real(0);
+      v = q < Real(1) ? s * (Real(-3) + Real(2.25) * q) : outer;
+    } else {
+      // d/dq [(1 - q/2)^4 (2q + 1)] = -5 q (1 - q/2)^3
+      const Real t = Real(1) - Real(0.5) * q;
+      v = s * Real(-5) * t * t * t;
     }
-    // d/dq [(1 - q/2)^4 (2q + 1)] = -5 q (1 - q/2)^3
-    const Real t = Real(1) - Real(0.5) * q;
-    return s * Real(-5) * t * t * t;
+    return q >= Real(2) ? Real(0) : v;
   }
 };
 

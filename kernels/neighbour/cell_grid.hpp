@@ -7,12 +7,26 @@
 //
 // The neighbour loop is written once here: callers pass a "pair law" callable
 // f(j, r_ij, r) with r_ij = x_i - x_j (minimum image on periodic axes), 0 < r < support.
-// The loop reads the grid's own copy of the positions (xs, in cell order, taken when the list
-// was built), so call build_cell_list after particles move and before looping.
+// The cell scan reads the grid's own copy of the positions (xs, in cell order, taken when the
+// list was built), so call build_cell_list after particles move and before looping.
+//
+// Verlet rows (optional, build_verlet_rows): for particles [0, rows) the grid keeps, per particle,
+// the particles that were within support + skin when the rows were built, in the cell-scan order
+// of that build. A query for such a particle walks its row and tests the distances of the current
+// positions (xl): the rows stay a superset of the neighbours until a particle has moved skin / 2,
+// and the visiting order is that of the build, so a run reproduces it from the build positions
+// (Particles::x_list, kept in snapshots). Cells are then (support + skin) / reach wide.
 #pragma once
 #include "core/compat.hpp"
 #include "core/particles.hpp"
 #include "core/vec.hpp"
+
+// Candidates that pass the distance filter are buffered before the pair law runs.
+#if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__) || defined(__SYCL_DEVICE_ONLY__)
+#define GEOSPH_FILTER_BUFFER 1   // GPUs: no local arrays (they spill); a warp diverges anyway
+#else
+#define GEOSPH_FILTER_BUFFER 32  // CPUs: filter candidates branch-free into this buffer
+#endif
 
 namespace geosph {
 
@@ -25,12 +39,17 @@ struct CellGrid {
   int nc[D];         // cells per axis
   int periodic[D];   // 1 if the axis is periodic
   Real support2;     // squared interaction radius
+  Real list2;        // squared radius of the Verlet rows, (support + skin)^2
   int ncells = 0;
   IntView cell_start;  // ncells + 1 offsets into `sorted`
   IntView sorted;      // particle indices ordered by cell
   IntView cell_of;     // linear cell index of each particle
   IntView counts;      // scratch for the counting sort (ncells)
   VectorView<D> xs;    // positions in `sorted` order: the distance test streams them contiguously
+  int rows = 0;          // particles [0, rows) have a Verlet row; 0: every query scans cells
+  IntView row_start;     // rows + 1 offsets into row_nbr
+  IntView row_nbr;       // each row's particles, in the build's cell-scan order
+  VectorView<D> xl;      // current positions, for the rows' distance tests
 
   KOKKOS_INLINE_FUNCTION int axis_cell(Real xa, int a) const {
     int c = int(math::floor((xa - lo[a]) * inv_cell[a]));
@@ -54,6 +73,15 @@ struct CellGrid {
     }
   }
 
+  // The same with selects instead of branches, for loops the vectoriser should take.
+  KOKKOS_FORCEINLINE_FUNCTION void minimum_image_select(Vec<D>& d) const {
+    for (int a = 0; a < D; ++a) {
+      const Real half = Real(0.5) * length[a];
+      const Real shift = d[a] > half ? length[a] : (d[a] < -half ? -length[a] : Real(0));
+      d[a] -= periodic[a] ? shift : Real(0);
+    }
+  }
+
   // Calls f(j, r_ij, r) for every particle j != self within the support of point xi, in an order
   // fixed by the positions alone: rows of cells by ascending offset from xi's cell along axes
   // 1..D-1 (axis 1 fastest), inside a row by ascending offset along axis 0, inside a cell by
@@ -64,20 +92,23 @@ struct CellGrid {
   // carriers of a saturated soil sit on the same lattice points (coupling/).
   template <bool Coincident = false, class F>
   KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbour(const Vec<D>& xi, int self, F&& f) const {
+    if (self >= 0 && self < rows) for_each_in_row<Coincident>(xi, self, f);
+    else scan_cells<Coincident>(xi, self, support2, f);
+  }
+
+  // The cell scan behind for_each_neighbour (and the rows' build, at radius^2 = list2).
+  template <bool Coincident, class F>
+  KOKKOS_FORCEINLINE_FUNCTION void scan_cells(const Vec<D>& xi, int self, Real radius2, F& f) const {
     int ci[D];
     for (int a = 0; a < D; ++a) ci[a] = axis_cell(xi[a], a);
-#if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__) || defined(__SYCL_DEVICE_ONLY__)
-    constexpr int buffer = 1;   // GPUs: no local arrays (they spill); a warp diverges anyway
-#else
-    constexpr int buffer = 32;  // CPUs: filter candidates branch-free into this buffer
-#endif
+    constexpr int buffer = GEOSPH_FILTER_BUFFER;
     int buf_j[buffer];
     Real buf_r2[buffer];
     Real buf_r[buffer][D];
     int nbuf = 0;
     constexpr int span = 2 * reach + 1;
-    constexpr int rows = (D == 2) ? span : span * span;
-    for (int o = 0; o < rows; ++o) {
+    constexpr int rows_ = (D == 2) ? span : span * span;
+    for (int o = 0; o < rows_; ++o) {
       int code = o, base = 0, stride = nc[0];
       bool inside = true;
       for (int a = 1; a < D; ++a) {
@@ -115,12 +146,39 @@ struct CellGrid {
           buf_j[nbuf] = j;
           buf_r2[nbuf] = r2;
           for (int a = 0; a < D; ++a) buf_r[nbuf][a] = rij[a];
-          nbuf += (r2 < support2) & (Coincident | (r2 > Real(0))) & (j != self);
+          nbuf += (r2 < radius2) & (Coincident | (r2 > Real(0))) & (j != self);
           if (nbuf == buffer) {
             flush(buf_j, buf_r2, buf_r, nbuf, f);
             nbuf = 0;
           }
         }
+      }
+    }
+    flush(buf_j, buf_r2, buf_r, nbuf, f);
+  }
+
+  // A Verlet row: the same filter over the row's particles at their current positions.
+  template <bool Coincident, class F>
+  KOKKOS_FORCEINLINE_FUNCTION void for_each_in_row(const Vec<D>& xi, int self, F& f) const {
+    constexpr int buffer = GEOSPH_FILTER_BUFFER;
+    int buf_j[buffer];
+    Real buf_r2[buffer];
+    Real buf_r[buffer][D];
+    int nbuf = 0;
+    const int end = row_start(self + 1);
+    for (int s = row_start(self); s < end; ++s) {
+      const int j = row_nbr(s);
+      Vec<D> rij;
+      for (int a = 0; a < D; ++a) rij[a] = xi[a] - xl(j, a);
+      minimum_image(rij);
+      const Real r2 = dot(rij, rij);
+      buf_j[nbuf] = j;
+      buf_r2[nbuf] = r2;
+      for (int a = 0; a < D; ++a) buf_r[nbuf][a] = rij[a];
+      nbuf += (r2 < support2) & (Coincident | (r2 > Real(0)));
+      if (nbuf == buffer) {
+        flush(buf_j, buf_r2, buf_r, nbuf, f);
+        nbuf = 0;
       }
     }
     flush(buf_j, buf_r2, buf_r, nbuf, f);
@@ -138,14 +196,27 @@ struct CellGrid {
   }
 };
 
-// The grid over [lo, hi) for interaction radius `support` (host; allocates nothing yet).
-// The caller checks that periodic axes hold at least 2 reach + 1 cells.
+// The grid over [lo, hi) for interaction radius `support` (host; allocates nothing yet), its cells
+// wide enough for Verlet rows of radius support + skin. The caller checks that periodic axes
+// hold at least 2 reach + 1 cells.
 template <int D>
-CellGrid<D> make_cell_grid(const double* lo, const double* hi, const bool* periodic, double support);
+CellGrid<D> make_cell_grid(const double* lo, const double* hi, const bool* periodic, double support,
+                           double skin = 0);
 
 // Rebuilds cell_of, cell_start and sorted for particles [0, n) (device, every step).
 template <int D>
 void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n);
+
+// Builds the Verlet rows of particles [0, n) from positions x_build (a cell list of them first;
+// rows in cell-scan order, the particle itself left out, coincident particles kept), and points
+// the rows' distance tests at x_now. Deterministic for any thread count. Grows row_nbr with 25 %
+// headroom when it is short (allocation only then).
+template <int D>
+void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const VectorView<D>& x_now, int n);
+
+// Largest squared displacement of particles [0, n) from x_ref (minimum image on periodic axes).
+template <int D>
+Real max_displacement2(const CellGrid<D>& grid, const VectorView<D>& x, const VectorView<D>& x_ref, int n);
 
 // Stable counting sort: order[k] lists indices [0, n) by ascending key, ascending index within a
 // key. offsets (nbins + 1) receives the bin starts. Deterministic for any thread count.

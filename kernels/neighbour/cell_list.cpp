@@ -42,21 +42,24 @@ void counting_sort(const IntView& keys, int n, int nbins, const IntView& offsets
 }
 
 template <int D>
-CellGrid<D> make_cell_grid(const double* lo, const double* hi, const bool* periodic, double support) {
+CellGrid<D> make_cell_grid(const double* lo, const double* hi, const bool* periodic, double support,
+                           double skin) {
   CellGrid<D> g;
+  const double radius = support + skin;
   long long ncells = 1;
   for (int a = 0; a < D; ++a) {
     const double len = hi[a] - lo[a];
     g.lo[a] = Real(lo[a]);
     g.length[a] = Real(len);
     g.periodic[a] = periodic[a] ? 1 : 0;
-    const double n = std::floor(len / (support / CellGrid<D>::reach));
+    const double n = std::floor(len / (radius / CellGrid<D>::reach));
     g.nc[a] = n < 1 ? 1 : (n > 1e9 ? 1000000000 : int(n));
     g.inv_cell[a] = Real(g.nc[a] / len);
     ncells *= g.nc[a];
   }
   g.ncells = ncells > 2000000000LL ? -1 : int(ncells);  // -1: too many cells
   g.support2 = Real(support * support);
+  g.list2 = Real(radius * radius);
   return g;
 }
 
@@ -86,8 +89,66 @@ void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n) {
       });
 }
 
-template CellGrid<2> make_cell_grid<2>(const double*, const double*, const bool*, double);
-template CellGrid<3> make_cell_grid<3>(const double*, const double*, const bool*, double);
+template <int D>
+void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const VectorView<D>& x_now, int n) {
+  grid.rows = 0;  // the build's own cell scans must not walk old rows
+  build_cell_list(grid, x_build, n);
+  if (int(grid.row_start.extent(0)) < n + 1) grid.row_start = IntView("geosph::row_start", n + 1);
+  const CellGrid<D> g = grid;
+  auto start = grid.row_start;
+  Kokkos::parallel_for(
+      "geosph::neighbour::row_count", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int i) {
+        int count = 0;
+        auto tally = [&](int, const Vec<D>&, Real) { ++count; };
+        g.template scan_cells<true>(load<D>(x_build, i), i, g.list2, tally);
+        start(i) = count;
+      });
+  int total = 0;
+  Kokkos::parallel_scan(
+      "geosph::neighbour::row_offsets", Kokkos::RangePolicy<>(0, n + 1),
+      KOKKOS_LAMBDA(int i, int& running, bool final) {
+        const int c = i < n ? start(i) : 0;
+        if (final) start(i) = running;
+        running += c;
+      },
+      total);
+  if (int(grid.row_nbr.extent(0)) < total)
+    grid.row_nbr = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::row_nbr")),
+                           std::size_t(total) + std::size_t(total) / 4);
+  auto nbr = grid.row_nbr;
+  Kokkos::parallel_for(
+      "geosph::neighbour::row_fill", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int i) {
+        int s = start(i);
+        auto put = [&](int j, const Vec<D>&, Real) { nbr(s++) = j; };
+        g.template scan_cells<true>(load<D>(x_build, i), i, g.list2, put);
+      });
+  grid.xl = x_now;
+  grid.rows = n;
+}
+
+template <int D>
+Real max_displacement2(const CellGrid<D>& grid, const VectorView<D>& x, const VectorView<D>& x_ref, int n) {
+  const CellGrid<D> g = grid;
+  Real best = 0;
+  Kokkos::parallel_reduce(
+      "geosph::neighbour::max_displacement", Kokkos::RangePolicy<>(0, n),
+      KOKKOS_LAMBDA(int i, Real& m) {
+        Vec<D> d;
+        for (int a = 0; a < D; ++a) d[a] = x(i, a) - x_ref(i, a);
+        g.minimum_image(d);
+        const Real d2 = dot(d, d);
+        if (d2 > m) m = d2;
+      },
+      Kokkos::Max<Real>(best));
+  return best;
+}
+
+template CellGrid<2> make_cell_grid<2>(const double*, const double*, const bool*, double, double);
+template CellGrid<3> make_cell_grid<3>(const double*, const double*, const bool*, double, double);
+template void build_verlet_rows<2>(CellGrid<2>&, const VectorView<2>&, const VectorView<2>&, int);
+template void build_verlet_rows<3>(CellGrid<3>&, const VectorView<3>&, const VectorView<3>&, int);
+template Real max_displacement2<2>(const CellGrid<2>&, const VectorView<2>&, const VectorView<2>&, int);
+template Real max_displacement2<3>(const CellGrid<3>&, const VectorView<3>&, const VectorView<3>&, int);
 template void build_cell_list<2>(CellGrid<2>&, const VectorView<2>&, int);
 template void build_cell_list<3>(CellGrid<3>&, const VectorView<3>&, int);
 

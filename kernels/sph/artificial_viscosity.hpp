@@ -14,11 +14,10 @@ KOKKOS_INLINE_FUNCTION Vec<D> viscous_acceleration(const SphParams<D>& prm, Real
                                                    Real rho_ij, const Vec<D>& v_ij,
                                                    const Vec<D>& r_ij, Real r, const Vec<D>& gradW) {
   const Real vr = dot(v_ij, r_ij);
-  if (vr >= Real(0)) return Vec<D>::zero();
   const Real r2e = r * r + prm.eta2;
   const Real q = Real(1) / (r2e * rho_ij);
   const Real mu = prm.kernel.h * vr * rho_ij * q;
-  const Real Pi = mu * (-prm.alpha * c_ij + prm.beta * mu) * r2e * q;
+  const Real Pi = vr < Real(0) ? mu * (-prm.alpha * c_ij + prm.beta * mu) * r2e * q : Real(0);  // a select
   return (-m_j * Pi) * gradW;
 }
 

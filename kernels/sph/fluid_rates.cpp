@@ -21,51 +21,66 @@ struct FluidRates {
   WallTable walls;
   SphParams<D> prm;
 
+  // The particle's own state, read once.
+  struct Self {
+    Vec<D> x, v;
+    Real rho, p, inv_rho, n;
+    int mat;
+    FluidMaterial f;
+    DiffusionCoefficients diff;
+  };
+
+  // Everything neighbour j adds to particle i (nothing from soil or a sieve wall).
+  KOKKOS_FORCEINLINE_FUNCTION void pair(const Self& s, int j, const Vec<D>& r_ij, Real r,
+                                        Real& drho, Vec<D>& acc, Vec<D>& pacc) const {
+    const int kind_j = P.kind(j), mat_j = P.mat(j);
+    const bool wall = kind_j == int(Kind::Wall);
+    if (kind_j == int(Kind::Soil) || (prm.sieve_walls && wall && walls(mat_j).sieve)) return;
+    const Real F = prm.kernel.dWdr_over_r(r);
+    const Vec<D> gradW = F * r_ij;
+    const Real m_j = P.m(j), rho_j = P.rho(j), inv_rho_j = Real(1) / rho_j;
+    // continuity uses the wall's own velocity, viscosity the Adami-extrapolated one
+    const Vec<D> v_j = load<D>(P.v, j);
+    Real d = continuity_term(m_j, s.v - v_j, gradW);
+    const Real c_j = wall ? s.f.c0 : fluids(wall ? s.mat : mat_j).c0;
+    if (prm.diffusion != DensityDiffusion::None) {
+      const Real n_j = Porous ? (wall ? Real(1) : P.porosity(j)) : Real(1);
+      const Real t = Porous ? s.n * density_diffusion_term(s.diff, prm.gravity, s.rho / s.n, rho_j / n_j,
+                                                            m_j * inv_rho_j, r_ij, F)
+                            : density_diffusion_term(s.diff, prm.gravity, s.rho, rho_j, m_j * inv_rho_j, r_ij, F);
+      d += wall ? Real(0) : t;
+    }
+    const Vec<D> ap = pressure_acceleration(m_j, s.p, P.p(j), s.inv_rho * inv_rho_j, gradW);
+    Vec<D> vg_j;
+    for (int a = 0; a < D; ++a) vg_j[a] = wall ? P.vg(j, a) : v_j[a];
+    const Vec<D> av = viscous_acceleration(prm, m_j, Real(0.5) * (s.f.c0 + c_j), Real(0.5) * (s.rho + rho_j),
+                                           s.v - vg_j, r_ij, r, gradW);
+    drho += d;
+    for (int a = 0; a < D; ++a) {
+      acc[a] += ap[a] + av[a];
+      if (Porous) pacc[a] += ap[a];
+    }
+  }
+
   KOKKOS_INLINE_FUNCTION void operator()(int i) const {
-    const Vec<D> x_i = load<D>(P.x, i);
-    const Vec<D> v_i = load<D>(P.v, i);
-    const Real rho_i = P.rho(i), p_i = P.p(i), inv_rho_i = Real(1) / rho_i;
-    const int mat_i = P.mat(i);
-    const FluidMaterial f_i = fluids(mat_i);
-    const DiffusionCoefficients diff = diffusion_coefficients(prm, f_i);
-    const bool diffuse = prm.diffusion != DensityDiffusion::None;
+    Self s;
+    s.x = load<D>(P.x, i);
+    s.v = load<D>(P.v, i);
+    s.rho = P.rho(i);
+    s.p = P.p(i);
+    s.inv_rho = Real(1) / s.rho;
+    s.mat = P.mat(i);
+    s.f = fluids(s.mat);
+    s.diff = diffusion_coefficients(prm, s.f);
+    s.n = Porous ? P.porosity(i) : Real(1);
     Real drho = 0;
-    Vec<D> acc = prm.gravity;
-    const Real n_i = Porous ? P.porosity(i) : Real(1);
-    Vec<D> pacc = Vec<D>::zero();
-    grid.for_each_neighbour(x_i, i, [&](int j, const Vec<D>& r_ij, Real r) GEOSPH_INLINE_LAMBDA {
-      const int kind_j = P.kind(j);
-      if (kind_j == int(Kind::Soil)) return;
-      const Real F = prm.kernel.dWdr_over_r(r);
-      const Vec<D> gradW = F * r_ij;
-      const Real m_j = P.m(j), rho_j = P.rho(j), inv_rho_j = Real(1) / rho_j;
-      const bool wall = kind_j == int(Kind::Wall);
-      if (wall && walls(P.mat(j)).sieve) return;
-      // continuity uses the wall's own velocity, viscosity the Adami-extrapolated one
-      const Vec<D> v_j = load<D>(P.v, j);
-      drho += continuity_term(m_j, v_i - v_j, gradW);
-      Real c_j = f_i.c0;
-      if (!wall) {
-        const int mat_j = P.mat(j);
-        if (mat_j != mat_i) c_j = fluids(mat_j).c0;
-        if (diffuse) {
-          if (Porous)
-            drho += n_i * density_diffusion_term(diff, prm.gravity, rho_i / n_i, rho_j / P.porosity(j),
-                                                 m_j * inv_rho_j, r_ij, F);
-          else
-            drho += density_diffusion_term(diff, prm.gravity, rho_i, rho_j, m_j * inv_rho_j, r_ij, F);
-        }
-      }
-      const Vec<D> ap = pressure_acceleration(m_j, p_i, P.p(j), inv_rho_i * inv_rho_j, gradW);
-      acc += ap;
-      if (Porous) pacc += ap;
-      const Vec<D> v_ij = v_i - (wall ? load<D>(P.vg, j) : v_j);
-      acc += viscous_acceleration(prm, m_j, Real(0.5) * (f_i.c0 + c_j), Real(0.5) * (rho_i + rho_j),
-                                  v_ij, r_ij, r, gradW);
+    Vec<D> acc = prm.gravity, pacc = Vec<D>::zero();
+    grid.for_each_neighbour(s.x, i, [&](int j, const Vec<D>& r_ij, Real r) GEOSPH_INLINE_LAMBDA {
+      pair(s, j, r_ij, r, drho, acc, pacc);
     });
     P.drho(i) = drho;
     store<D>(P.a, i, acc);
-    if (Porous) store<D>(P.grad_p, i, -rho_i * pacc);
+    if (Porous) store<D>(P.grad_p, i, -s.rho * pacc);
   }
 };
 

@@ -17,6 +17,7 @@ struct SphParams {
   Real beta = 0;   // Monaghan artificial viscosity, quadratic term
   Real eta2 = 0;   // 0.01 h^2, keeps mu_ij finite as r -> 0
   DensityDiffusion diffusion = DensityDiffusion::None;
+  bool sieve_walls = false;  // some wall material is a sieve (the water's passes skip those walls)
   Real delta = 0;  // delta-SPH coefficient
   // soil
   Real dp = 1;                     // initial particle spacing (the soil walls' contact distance)

@@ -301,7 +301,8 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
   if constexpr (is_sph<Sim>)
     j << "  \"particles_by_kind\": {\"wall\": " << sim.walls() << ", \"soil\": " << sim.soil()
       << ", \"fluid\": " << sim.fluid() << "},\n"
-      << "  \"escaped\": {\"soil\": " << sim.escaped_soil() << ", \"fluid\": " << sim.escaped_fluid() << "},\n";
+      << "  \"escaped\": {\"soil\": " << sim.escaped_soil() << ", \"fluid\": " << sim.escaped_fluid() << "},\n"
+      << "  \"neighbour_row_builds\": " << sim.neighbour_row_builds() << ",\n";
   else
     j << "  \"grains\": " << sim.particles() << ",\n"
       << "  \"time_step\": " << sim.time_step() << ",\n"

@@ -110,6 +110,7 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
     const double rho_ref = w.fluid >= 0 ? c.fluids[w.fluid].density : wall_mass_density(c);
     wh(k) = WallMaterial{slip, w.sieve ? -1 : w.fluid, Real(w.friction), Real(rho_ref), w.motion, w.sieve ? 1 : 0};
     prm_.friction_walls = prm_.friction_walls || slip == WallSlip::Friction;
+    prm_.sieve_walls = prm_.sieve_walls || w.sieve;
   }
   Kokkos::deep_copy(walls_, wh);
   motions_ = MotionTable("geosph::motions", c.motions.size());
@@ -137,7 +138,15 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
       hi[a] = c.domain_max[a];
       per[a] = c.periodic[a];
     }
-    grid_ = make_cell_grid<D>(lo, hi, per, support);
+    // The rows' cells are (support + skin) / reach wide and a periodic axis must hold 2 reach + 1
+    // of them: a narrow periodic axis gets the skin that fits (none when even the support is tight).
+    skin_ = c.neighbour_skin * support;
+    for (int a = 0; a < D; ++a) {
+      const int reach = CellGrid<D>::reach;
+      const double fit = (hi[a] - lo[a]) * reach / (2 * reach + 1) * (1 - 1e-9) - support;
+      if (per[a] && skin_ > fit) skin_ = fit > 0.02 * support ? fit : 0.0;
+    }
+    grid_ = make_cell_grid<D>(lo, hi, per, support, skin_);
     const double support_c = c.coupling.h_ratio * support;
     if (c.coupling.active) grid_c_ = make_cell_grid<D>(lo, hi, per, support_c);
     if (c.coupling.mixed) {
@@ -373,7 +382,7 @@ void Simulation<D>::evaluate_forces(double t) {
   // The passes of one force evaluation, in order. Each model's pass writes its own particles'
   // rates; later passes add to the accelerations (never overwrite), so the friction cap at soil
   // walls, last, caps the sum of every force on the soil.
-  build_cell_list(grid_, P_.x, P_.n);
+  if (!hold_neighbours_) update_neighbours();
   if (coupled()) {  // porosity first: the water's pressure and the walls' extrapolation use it
     build_coupling_grids();
     compute_porosity(P_, grid_c_, grid_cs_, soils_, fluids_, walls_, cp_);
@@ -387,6 +396,22 @@ void Simulation<D>::evaluate_forces(double t) {
     compute_interaction(P_, grid_, grid_s_, soils_, walls_, cp_);
   }
   apply_soil_wall_friction(P_, grid_, walls_, prm_);
+}
+
+template <int D>
+void Simulation<D>::update_neighbours() {
+  if (skin_ <= 0) {
+    build_cell_list(grid_, P_.x, P_.n);
+    return;
+  }
+  const Real half = Real(0.5 * skin_);
+  if (rows_stale_ || grid_.rows != P_.n || max_displacement2(grid_, P_.x, P_.x_list, P_.n) >= half * half) {
+    Kokkos::deep_copy(P_.x_list, P_.x);
+    build_verlet_rows(grid_, P_.x_list, P_.x, P_.n);
+    rows_stale_ = false;
+    ++row_builds_;
+  }
+  grid_.xl = P_.x;
 }
 
 // The coupling passes' cell lists: every particle at the porosity support, and walls and soil
@@ -428,6 +453,7 @@ void Simulation<D>::initialise() {
   move_walls(P_, walls_, motions_, time_, time_, true);  // the walls' velocity and acceleration at t = 0
   build_cell_list(grid_, P_.x, P_.n);
   reorder_by_cell(P_, grid_);
+  rows_stale_ = true;
   fill_pores();
   update_fluid_pressure(P_, fluids_);
   evaluate_forces(time_);
@@ -439,6 +465,7 @@ void Simulation<D>::advance(double dt) {
   if (case_.reorder_every > 0 && step_ > 0 && step_ % case_.reorder_every == 0) {
     build_cell_list(grid_, P_.x, P_.n);  // cells of the current state, so restarts reorder alike
     reorder_by_cell(P_, grid_);
+    rows_stale_ = true;
   }
   prm_.dt = Real(dt);
   if (!multi_rate_) {
@@ -527,6 +554,7 @@ bool Simulation<D>::remove_escaped() {
     last = e;
   }
   const int soil_removed = remove_particles(P_, flag);
+  rows_stale_ = true;
   escaped_soil_ += soil_removed;
   escaped_fluid_ += k - soil_removed;
   const int total = escaped_soil_ + escaped_fluid_;
@@ -731,6 +759,7 @@ void Simulation<D>::restore(const SnapshotData& s) {
   P_.for_each_field([&](const char*, auto& view, FieldIo io) {
     if (!io.dataset) return;
     const SnapshotField* f = s.find(io.dataset);
+    if (!f && io.optional) return;
     if (!f) throw InputError(std::string("the snapshot lacks the dataset '") + io.dataset + "' this case restarts from");
     if constexpr (std::is_same<typename std::decay_t<decltype(view)>::value_type, int>::value) {
       from_host(f->ints, n, view);
@@ -740,7 +769,19 @@ void Simulation<D>::restore(const SnapshotData& s) {
   });
   time_ = s.time;
   step_ = s.step;
-  // Wall state and the cell list for probes; the stored forces are kept.
+  // The Verlet rows the run had (built from the stored build positions, so the next steps visit
+  // neighbours in the same order), unless the snapshot's build positions are too far off to hold
+  // (a snapshot of a run without rows); the wall state; the cell list for probes. The stored
+  // forces are kept.
+  rows_stale_ = true;
+  if (skin_ > 0) {
+    const Real half = Real(0.5 * skin_);
+    if (max_displacement2(grid_, P_.x, P_.x_list, P_.n) < half * half) {
+      build_verlet_rows(grid_, P_.x_list, P_.x, P_.n);
+      rows_stale_ = false;
+    }
+    update_neighbours();
+  }
   build_cell_list(grid_, P_.x, P_.n);
   if (coupled()) {
     build_coupling_grids();

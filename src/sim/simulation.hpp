@@ -62,11 +62,19 @@ class Simulation {
   double smoothing_length() const { return prm_.kernel.h; }
   double sound_speed() const { return c_max_; }  // largest of the fluids' c0 and the soils' P-wave speed
   const StepScan& scan() const { return scan_; }
+  long neighbour_row_builds() const { return row_builds_; }
   const Case& config() const { return case_; }
   // Speed of sound each fluid ended up with (given, or 10 x the expected maximum speed).
   const std::vector<double>& fluid_sound_speeds() const { return c0_; }
 
   // Direct access for tests and benchmarks.
+  // One force evaluation at the current state and time; update = false uses grid() as it is
+  // (a test's own cell list) instead of updating the neighbour rows first.
+  void evaluate_forces_for_test(bool update = true) {
+    hold_neighbours_ = !update;
+    evaluate_forces(time_);
+    hold_neighbours_ = false;
+  }
   Particles<D>& particle_views() { return P_; }
   CellGrid<D>& grid() { return grid_; }
   const SphParams<D>& sph_params() const { return prm_; }
@@ -90,6 +98,9 @@ class Simulation {
   void set_time(double t);              // time-dependent parameters (gravity ramp, damping)
   double stable_dt(double c, double visc) const;
   void build_coupling_grids();  // CFL, force and viscous limits for wave speed c
+  // grid_'s Verlet rows, rebuilt when stale or when a particle has moved half the skin since the
+  // last build (the cell list every call when the skin is 0)
+  void update_neighbours();
   void check_state();  // scan soil and fluid; throw RunError on the first bad particle
   bool remove_escaped();  // remove the soil and fluid outside the domain; false if there were none
   void set_initial_stress(const HostParticles& hp);  // geostatic sigma of the soil (host, once)
@@ -97,7 +108,11 @@ class Simulation {
 
   Case case_;
   Particles<D> P_;
-  CellGrid<D> grid_;
+  CellGrid<D> grid_;     // every particle, SPH support; Verlet rows unless [sph] neighbour_skin = 0
+  double skin_ = 0;      // Verlet skin (m)
+  bool rows_stale_ = true;  // particles reordered or removed since the rows were built
+  bool hold_neighbours_ = false;  // evaluate_forces_for_test(false)
+  long row_builds_ = 0;
   CellGrid<D> grid_c_;  // coupling passes (support 2 h_n); empty when not coupled
   CellGrid<D> grid_s_;   // walls and soil only (SPH support): the water's interaction, multi-rate sub-steps
   CellGrid<D> grid_cs_;  // walls and soil only (porosity support): the water's porosity

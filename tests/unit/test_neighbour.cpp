@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <tuple>
 #include <vector>
@@ -33,8 +34,11 @@ void gather_neighbours(const CellGrid<D>& g, const VectorView<D>& x, int n, int 
 }  // namespace test
 namespace {
 
+// skin > 0: the Verlet rows are built at positions x, then every particle moves by up to
+// 0.499 skin (the rebuild criterion is half the skin) and the queries must still find exactly
+// the neighbours at the moved positions, in the build's visiting order.
 template <int D>
-void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned seed) {
+void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned seed, double skin = 0) {
   const int n = D == 2 ? 1500 : 2500;
   const double support = 0.1;
   double lo[D], hi[D];
@@ -44,15 +48,37 @@ void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned 
     hi[a] = 0.45 + 0.05 * a;  // not a multiple of the cell size
     per[a] = periodic_all || (periodic_axis0 && a == 0);
   }
-  CellGrid<D> g = make_cell_grid<D>(lo, hi, per, support);
-  VectorView<D> x("x", n);
+  CellGrid<D> g = make_cell_grid<D>(lo, hi, per, support, skin);
+  VectorView<D> x("x", n), x_build("x_build", n);
   auto xh = Kokkos::create_mirror_view(x);
+  auto bh = Kokkos::create_mirror_view(x_build);
   std::mt19937 rng(seed);
   for (int i = 0; i < n; ++i)
     for (int a = 0; a < D; ++a)
-      xh(i, a) = Real(std::uniform_real_distribution<double>(lo[a], hi[a])(rng));
+      bh(i, a) = xh(i, a) = Real(std::uniform_real_distribution<double>(lo[a], hi[a])(rng));
+  if (skin > 0) {
+    std::normal_distribution<double> gauss;
+    for (int i = 0; i < n; ++i) {
+      double d[D], len = 0;
+      for (int a = 0; a < D; ++a) len += (d[a] = gauss(rng)) * d[a];
+      const double scale = 0.499 * skin * std::uniform_real_distribution<double>(0.5, 1)(rng) / std::sqrt(len);
+      for (int a = 0; a < D; ++a) {
+        double y = double(bh(i, a)) + scale * d[a];
+        const double L = hi[a] - lo[a];
+        if (per[a]) y -= L * std::floor((y - lo[a]) / L);
+        else y = std::min(std::max(y, lo[a]), hi[a] - 1e-9);
+        xh(i, a) = Real(y);
+      }
+    }
+  }
   Kokkos::deep_copy(x, xh);
-  build_cell_list(g, x, n);
+  Kokkos::deep_copy(x_build, bh);
+  if (skin > 0) {
+    build_verlet_rows(g, x_build, x, n);
+    ASSERT_EQ(g.rows, n);
+  } else {
+    build_cell_list(g, x, n);
+  }
 
   const int cap = 256;
   Kokkos::View<int**> list("list", n, cap);
@@ -76,18 +102,19 @@ void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned 
       if (r2 < support * support) expect.push_back(j);
     }
     ASSERT_LE(ch(i), cap);
-    // the visiting key of j around i: (row code, cell along axis 0, index)
+    // the visiting key of j around i: (row code, cell along axis 0, index), cells of the positions
+    // the list was built from
     auto key = [&](int j) {
       constexpr int reach = CellGrid<D>::reach, span = 2 * reach + 1;
       long row = 0, weight = 1;
       for (int a = 1; a < D; ++a) {
-        int off = g.axis_cell(xh(j, a), a) - g.axis_cell(xh(i, a), a);
+        int off = g.axis_cell(bh(j, a), a) - g.axis_cell(bh(i, a), a);
         if (per[a] && off > reach) off -= g.nc[a];
         if (per[a] && off < -reach) off += g.nc[a];
         row += (off + reach) * weight;
         weight *= span;
       }
-      int off0 = g.axis_cell(xh(j, 0), 0) - g.axis_cell(xh(i, 0), 0);
+      int off0 = g.axis_cell(bh(j, 0), 0) - g.axis_cell(bh(i, 0), 0);
       if (per[0] && off0 > reach) off0 -= g.nc[0];
       if (per[0] && off0 < -reach) off0 += g.nc[0];
       return std::make_tuple(row, off0, j);
@@ -105,6 +132,26 @@ TEST(Neighbour, MatchesBruteForce2DPeriodicX) { check_against_brute_force<2>(tru
 TEST(Neighbour, MatchesBruteForce2DPeriodicAll) { check_against_brute_force<2>(false, true, 3); }
 TEST(Neighbour, MatchesBruteForce3D) { check_against_brute_force<3>(false, false, 4); }
 TEST(Neighbour, MatchesBruteForce3DPeriodicAll) { check_against_brute_force<3>(false, true, 5); }
+TEST(Neighbour, VerletRowsAfterHalfSkin2D) { check_against_brute_force<2>(false, false, 6, 0.02); }
+TEST(Neighbour, VerletRowsAfterHalfSkin2DPeriodicAll) { check_against_brute_force<2>(false, true, 7, 0.02); }
+TEST(Neighbour, VerletRowsAfterHalfSkin3DPeriodicAll) { check_against_brute_force<3>(false, true, 8, 0.02); }
+
+// The rebuild criterion measures displacements through periodic boundaries by the minimum image.
+TEST(Neighbour, DisplacementIsMinimumImage) {
+  const double lo[2] = {0, 0}, hi[2] = {1, 1};
+  const bool per[2] = {true, false};
+  CellGrid<2> g = make_cell_grid<2>(lo, hi, per, 0.1, 0.01);
+  VectorView<2> x("x", 2), x0("x0", 2);
+  auto xh = Kokkos::create_mirror_view(x);
+  auto x0h = Kokkos::create_mirror_view(x0);
+  x0h(0, 0) = Real(0.999); x0h(0, 1) = Real(0.5);  // crosses the periodic boundary to 0.002
+  xh(0, 0) = Real(0.002);  xh(0, 1) = Real(0.5);
+  x0h(1, 0) = Real(0.5);   x0h(1, 1) = Real(0.5);  // moves 0.002 up
+  xh(1, 0) = Real(0.5);    xh(1, 1) = Real(0.502);
+  Kokkos::deep_copy(x, xh);
+  Kokkos::deep_copy(x0, x0h);
+  EXPECT_NEAR(double(max_displacement2(g, x, x0, 2)), 0.003 * 0.003, 1e-12);
+}
 
 // The counting sort lists indices by key, ascending inside a key (deterministic order).
 TEST(Neighbour, CountingSortIsStable) {
