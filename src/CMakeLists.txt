@@ -32,3 +32,5 @@ target_link_libraries(geosph_core PUBLIC geosph_case geosph_kernels ${HDF5_C_LIB
 
 add_executable(geosph cli/main.cpp)
 target_link_libraries(geosph PRIVATE geosph_core)
+add_executable(snapshot_drift cli/snapshot_drift.cpp)  # two runs of a case compared (GPU vs CPU)
+target_link_libraries(snapshot_drift PRIVATE geosph_core)
