@@ -29,14 +29,14 @@ void BM_VerletRows(benchmark::State& state) {
   auto sim = dam_break<D>(int(state.range(0)));
   auto& P = sim->particle_views();
   for (auto _ : state) {
-    build_verlet_rows(sim->grid(), P.x_list, P.x, P.n);
+    build_verlet_rows(sim->grid(), P.x, P.x, P.n);
     Kokkos::fence();
   }
   state.SetItemsProcessed(state.iterations() * P.n);
   state.counters["particles"] = P.n;
   int entries = 0;
   Kokkos::deep_copy(entries, Kokkos::subview(sim->grid().row_start, P.n));
-  state.counters["row entries/particle"] = double(entries) / P.n;
+  state.counters["row entries/particle"] = double(entries - P.n) / P.n;  // less each row's spare slot
 }
 
 template <int D>

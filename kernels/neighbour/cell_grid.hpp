@@ -47,7 +47,7 @@ struct CellGrid {
   IntView counts;      // scratch for the counting sort (ncells)
   VectorView<D> xs;    // positions in `sorted` order: the distance test streams them contiguously
   int rows = 0;          // particles [0, rows) have a Verlet row; 0: every query scans cells
-  IntView row_start;     // rows + 1 offsets into row_nbr
+  IntView row_start;     // rows + 1 offsets into row_nbr (a row ends one slot before the next starts)
   IntView row_nbr;       // each row's particles, in the build's cell-scan order
   VectorView<D> xl;      // current positions, for the rows' distance tests
 
@@ -96,16 +96,12 @@ struct CellGrid {
     else scan_cells<Coincident>(xi, self, support2, f);
   }
 
-  // The cell scan behind for_each_neighbour (and the rows' build, at radius^2 = list2).
-  template <bool Coincident, class F>
-  KOKKOS_FORCEINLINE_FUNCTION void scan_cells(const Vec<D>& xi, int self, Real radius2, F& f) const {
+  // Calls f(begin, end) for each contiguous range of `sorted` holding the cells around xi, in
+  // the visiting order above.
+  template <class F>
+  KOKKOS_FORCEINLINE_FUNCTION void for_each_range(const Vec<D>& xi, F& f) const {
     int ci[D];
     for (int a = 0; a < D; ++a) ci[a] = axis_cell(xi[a], a);
-    constexpr int buffer = GEOSPH_FILTER_BUFFER;
-    int buf_j[buffer];
-    Real buf_r2[buffer];
-    Real buf_r[buffer][D];
-    int nbuf = 0;
     constexpr int span = 2 * reach + 1;
     constexpr int rows_ = (D == 2) ? span : span * span;
     for (int o = 0; o < rows_; ++o) {
@@ -133,28 +129,59 @@ struct CellGrid {
         seg_hi[0] = hi >= nc[0] ? nc[0] - 1 : hi;
       }
       const int nseg = seg_hi[1] >= seg_lo[1] ? 2 : 1;
-      for (int g = 0; g < nseg; ++g) {
-        const int end = cell_start(base + seg_hi[g] + 1);
-        for (int s = cell_start(base + seg_lo[g]); s < end; ++s) {
-          // Branch-free filter into a small buffer: whether a candidate is inside the support is
-          // close to a coin toss in a moving flow, and mispredicting it costs more than the test.
-          const int j = sorted(s);
-          Vec<D> rij;
-          for (int a = 0; a < D; ++a) rij[a] = xi[a] - xs(s, a);
-          minimum_image(rij);
-          const Real r2 = dot(rij, rij);
-          buf_j[nbuf] = j;
-          buf_r2[nbuf] = r2;
-          for (int a = 0; a < D; ++a) buf_r[nbuf][a] = rij[a];
-          nbuf += (r2 < radius2) & (Coincident | (r2 > Real(0))) & (j != self);
-          if (nbuf == buffer) {
-            flush(buf_j, buf_r2, buf_r, nbuf, f);
-            nbuf = 0;
-          }
+      for (int g = 0; g < nseg; ++g) f(cell_start(base + seg_lo[g]), cell_start(base + seg_hi[g] + 1));
+    }
+  }
+
+  // The cell scan behind for_each_neighbour.
+  template <bool Coincident, class F>
+  KOKKOS_FORCEINLINE_FUNCTION void scan_cells(const Vec<D>& xi, int self, Real radius2, F& f) const {
+    constexpr int buffer = GEOSPH_FILTER_BUFFER;
+    int buf_j[buffer];
+    Real buf_r2[buffer];
+    Real buf_r[buffer][D];
+    int nbuf = 0;
+    auto range = [&](int begin, int end) GEOSPH_INLINE_LAMBDA {
+      for (int s = begin; s < end; ++s) {
+        // Branch-free filter into a small buffer: whether a candidate is inside the support is
+        // close to a coin toss in a moving flow, and mispredicting it costs more than the test.
+        const int j = sorted(s);
+        Vec<D> rij;
+        for (int a = 0; a < D; ++a) rij[a] = xi[a] - xs(s, a);
+        minimum_image(rij);
+        const Real r2 = dot(rij, rij);
+        buf_j[nbuf] = j;
+        buf_r2[nbuf] = r2;
+        for (int a = 0; a < D; ++a) buf_r[nbuf][a] = rij[a];
+        nbuf += (r2 < radius2) & (Coincident | (r2 > Real(0))) & (j != self);
+        if (nbuf == buffer) {
+          flush(buf_j, buf_r2, buf_r, nbuf, f);
+          nbuf = 0;
         }
       }
-    }
+    };
+    for_each_range(xi, range);
     flush(buf_j, buf_r2, buf_r, nbuf, f);
+  }
+
+  // The rows' build: the particles other than self within the rows' radius of xi (coincident ones
+  // included), counted (out = nullptr) or written to out[0..count] in cell-scan order. Each
+  // candidate is written before the test decides whether to keep it, so out needs one spare slot.
+  KOKKOS_FORCEINLINE_FUNCTION int collect_row(const Vec<D>& xi, int self, int* out) const {
+    int count = 0;
+    auto range = [&](int begin, int end) GEOSPH_INLINE_LAMBDA {
+      for (int s = begin; s < end; ++s) {
+        const int j = sorted(s);
+        Vec<D> rij;
+        for (int a = 0; a < D; ++a) rij[a] = xi[a] - xs(s, a);
+        minimum_image(rij);
+        const bool keep = (dot(rij, rij) < list2) & (j != self);
+        if (out) out[count] = j;
+        count += keep;
+      }
+    };
+    for_each_range(xi, range);
+    return count;
   }
 
   // A Verlet row: the same filter over the row's particles at their current positions.
@@ -165,7 +192,7 @@ struct CellGrid {
     Real buf_r2[buffer];
     Real buf_r[buffer][D];
     int nbuf = 0;
-    const int end = row_start(self + 1);
+    const int end = row_start(self + 1) - 1;  // each row keeps one spare slot (collect_row)
     for (int s = row_start(self); s < end; ++s) {
       const int j = row_nbr(s);
       Vec<D> rij;

@@ -97,12 +97,8 @@ void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const Ve
   const CellGrid<D> g = grid;
   auto start = grid.row_start;
   Kokkos::parallel_for(
-      "geosph::neighbour::row_count", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int i) {
-        int count = 0;
-        auto tally = [&](int, const Vec<D>&, Real) { ++count; };
-        g.template scan_cells<true>(load<D>(x_build, i), i, g.list2, tally);
-        start(i) = count;
-      });
+      "geosph::neighbour::row_count", Kokkos::RangePolicy<>(0, n),
+      KOKKOS_LAMBDA(int i) { start(i) = g.collect_row(load<D>(x_build, i), i, nullptr) + 1; });
   int total = 0;
   Kokkos::parallel_scan(
       "geosph::neighbour::row_offsets", Kokkos::RangePolicy<>(0, n + 1),
@@ -117,11 +113,8 @@ void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const Ve
                            std::size_t(total) + std::size_t(total) / 4);
   auto nbr = grid.row_nbr;
   Kokkos::parallel_for(
-      "geosph::neighbour::row_fill", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int i) {
-        int s = start(i);
-        auto put = [&](int j, const Vec<D>&, Real) { nbr(s++) = j; };
-        g.template scan_cells<true>(load<D>(x_build, i), i, g.list2, put);
-      });
+      "geosph::neighbour::row_fill", Kokkos::RangePolicy<>(0, n),
+      KOKKOS_LAMBDA(int i) { g.collect_row(load<D>(x_build, i), i, &nbr(start(i))); });
   grid.xl = x_now;
   grid.rows = n;
 }

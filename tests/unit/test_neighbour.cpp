@@ -60,7 +60,10 @@ void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned 
     std::normal_distribution<double> gauss;
     for (int i = 0; i < n; ++i) {
       double d[D], len = 0;
-      for (int a = 0; a < D; ++a) len += (d[a] = gauss(rng)) * d[a];
+      for (int a = 0; a < D; ++a) {
+        d[a] = gauss(rng);
+        len += d[a] * d[a];
+      }
       const double scale = 0.499 * skin * std::uniform_real_distribution<double>(0.5, 1)(rng) / std::sqrt(len);
       for (int a = 0; a < D; ++a) {
         double y = double(bh(i, a)) + scale * d[a];
