@@ -124,7 +124,6 @@ void write_snapshot(const std::string& path, const SnapshotData& s) {
     write_attribute(file, "dimension", s.dimension, H5T_NATIVE_INT);
     write_attribute(file, "escaped_soil", s.escaped_soil, H5T_NATIVE_INT);
     write_attribute(file, "escaped_fluid", s.escaped_fluid, H5T_NATIVE_INT);
-    write_attribute(file, "reordered_at", static_cast<long long>(s.reordered_at), H5T_NATIVE_LLONG);
     for (const auto& f : s.fields) {
       if (f.integer) write_dataset(file, f.name.c_str(), f.ints, hsize_t(f.cols), H5T_NATIVE_INT);
       else write_dataset(file, f.name.c_str(), f.real, hsize_t(f.cols), real_type());
@@ -159,9 +158,6 @@ SnapshotData read_snapshot(const std::string& path) {
   s.step = long(step);
   read_attribute(file, "escaped_soil", s.escaped_soil, H5T_NATIVE_INT);  // optional: 0 when absent
   read_attribute(file, "escaped_fluid", s.escaped_fluid, H5T_NATIVE_INT);
-  long long reordered = -1;
-  read_attribute(file, "reordered_at", reordered, H5T_NATIVE_LLONG);  // optional
-  s.reordered_at = long(reordered);
   std::string why;
   H5G_info_t info;
   ok = ok && H5Gget_info(file, &info) >= 0;

@@ -29,7 +29,6 @@ struct SnapshotData {
   long step = 0;
   int index = 0;                 // snapshot number
   int escaped_soil = 0, escaped_fluid = 0;  // particles removed so far for leaving the domain
-  long reordered_at = -1;        // step of the last reordering by cell (-1: not recorded)
   std::vector<SnapshotField> fields;
   // Tables with their own row count (not one row per particle), stored as datasets "table_NAME":
   // the grains' wall state (restart) and contact network (force chains). Not shown by XDMF.

@@ -406,13 +406,6 @@ void Simulation<D>::update_neighbours() {
   }
   const Real half = Real(0.5 * skin_);
   if (rows_stale_ || grid_.rows != P_.n || max_displacement2(grid_, P_.x, P_.x_list, P_.n) >= half * half) {
-    // Reordering renumbers the particles, so it waits for a rebuild (reorder_every steps at least
-    // since the last one); the step of the last one is in the snapshots, so restarts do the same.
-    if (case_.reorder_every > 0 && step_ - reordered_at_ >= case_.reorder_every) {
-      build_cell_list(grid_, P_.x, P_.n);
-      reorder_by_cell(P_, grid_);
-      reordered_at_ = step_;
-    }
     Kokkos::deep_copy(P_.x_list, P_.x);
     build_verlet_rows(grid_, P_.x_list, P_.x, P_.n);
     rows_stale_ = false;
@@ -460,7 +453,6 @@ void Simulation<D>::initialise() {
   move_walls(P_, walls_, motions_, time_, time_, true);  // the walls' velocity and acceleration at t = 0
   build_cell_list(grid_, P_.x, P_.n);
   reorder_by_cell(P_, grid_);
-  reordered_at_ = step_;
   rows_stale_ = true;
   fill_pores();
   update_fluid_pressure(P_, fluids_);
@@ -470,11 +462,10 @@ void Simulation<D>::initialise() {
 
 template <int D>
 void Simulation<D>::advance(double dt) {
-  // Without rows: reordered every reorder_every steps (with rows, when they are rebuilt).
-  if (skin_ <= 0 && case_.reorder_every > 0 && step_ > 0 && step_ % case_.reorder_every == 0) {
+  if (case_.reorder_every > 0 && step_ > 0 && step_ % case_.reorder_every == 0) {
     build_cell_list(grid_, P_.x, P_.n);  // cells of the current state, so restarts reorder alike
     reorder_by_cell(P_, grid_);
-    reordered_at_ = step_;
+    rows_stale_ = true;
   }
   prm_.dt = Real(dt);
   if (!multi_rate_) {
@@ -719,7 +710,6 @@ SnapshotData Simulation<D>::capture(int index) const {
   s.index = index;
   s.escaped_soil = escaped_soil_;
   s.escaped_fluid = escaped_fluid_;
-  s.reordered_at = reordered_at_;
   const int n = P_.n;
   P_.for_each_field([&](const char*, const auto& view, FieldIo io) {
     if (!io.dataset) return;
@@ -779,7 +769,6 @@ void Simulation<D>::restore(const SnapshotData& s) {
   });
   time_ = s.time;
   step_ = s.step;
-  reordered_at_ = s.reordered_at >= 0 ? s.reordered_at : s.step;
   // The Verlet rows the run had (built from the stored build positions, so the next steps visit
   // neighbours in the same order), unless the snapshot's build positions are too far off to hold
   // (a snapshot of a run without rows); the wall state; the cell list for probes. The stored

@@ -113,7 +113,6 @@ class Simulation {
   bool rows_stale_ = true;  // particles reordered or removed since the rows were built
   bool hold_neighbours_ = false;  // evaluate_forces_for_test(false)
   long row_builds_ = 0;
-  long reordered_at_ = 0;   // step of the last reordering by cell
   CellGrid<D> grid_c_;  // coupling passes (support 2 h_n); empty when not coupled
   CellGrid<D> grid_s_;   // walls and soil only (SPH support): the water's interaction, multi-rate sub-steps
   CellGrid<D> grid_cs_;  // walls and soil only (porosity support): the water's porosity
