@@ -53,7 +53,7 @@ struct FluidRates {
     const Vec<D> ap = pressure_acceleration(m_j, s.p, P.p(j), s.inv_rho * inv_rho_j, gradW);
     Vec<D> vg_j;
     for (int a = 0; a < D; ++a) vg_j[a] = wall ? P.vg(j, a) : v_j[a];
-    const Vec<D> av = viscous_acceleration(prm, m_j, Real(0.5) * (s.f.c0 + c_j), Real(0.5) * (s.rho + rho_j),
+    const Vec<D> av = viscous_acceleration<D, true>(prm, m_j, Real(0.5) * (s.f.c0 + c_j), Real(0.5) * (s.rho + rho_j),
                                            s.v - vg_j, r_ij, r, gradW);
     drho += d;
     for (int a = 0; a < D; ++a) {
