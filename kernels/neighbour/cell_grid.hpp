@@ -136,32 +136,17 @@ struct CellGrid {
   // The cell scan behind for_each_neighbour.
   template <bool Coincident, class F>
   KOKKOS_FORCEINLINE_FUNCTION void scan_cells(const Vec<D>& xi, int self, Real radius2, F& f) const {
-    constexpr int buffer = GEOSPH_FILTER_BUFFER;
-    int buf_j[buffer];
-    Real buf_r2[buffer];
-    Real buf_r[buffer][D];
-    int nbuf = 0;
+    Filter<F> filter(f);
     auto range = [&](int begin, int end) GEOSPH_INLINE_LAMBDA {
       for (int s = begin; s < end; ++s) {
-        // Branch-free filter into a small buffer: whether a candidate is inside the support is
-        // close to a coin toss in a moving flow, and mispredicting it costs more than the test.
         const int j = sorted(s);
-        Vec<D> rij;
-        for (int a = 0; a < D; ++a) rij[a] = xi[a] - xs(s, a);
-        minimum_image(rij);
+        const Vec<D> rij = separation(xi, xs, s);
         const Real r2 = dot(rij, rij);
-        buf_j[nbuf] = j;
-        buf_r2[nbuf] = r2;
-        for (int a = 0; a < D; ++a) buf_r[nbuf][a] = rij[a];
-        nbuf += (r2 < radius2) & (Coincident | (r2 > Real(0))) & (j != self);
-        if (nbuf == buffer) {
-          flush(buf_j, buf_r2, buf_r, nbuf, f);
-          nbuf = 0;
-        }
+        filter.offer(j, rij, r2, (r2 < radius2) & (Coincident | (r2 > Real(0))) & (j != self));
       }
     };
     for_each_range(xi, range);
-    flush(buf_j, buf_r2, buf_r, nbuf, f);
+    filter.flush();
   }
 
   // The rows' build: the particles other than self within the rows' radius of xi (coincident ones
@@ -172,9 +157,7 @@ struct CellGrid {
     auto range = [&](int begin, int end) GEOSPH_INLINE_LAMBDA {
       for (int s = begin; s < end; ++s) {
         const int j = sorted(s);
-        Vec<D> rij;
-        for (int a = 0; a < D; ++a) rij[a] = xi[a] - xs(s, a);
-        minimum_image(rij);
+        const Vec<D> rij = separation(xi, xs, s);
         const bool keep = (dot(rij, rij) < list2) & (j != self);
         if (out) out[count] = j;
         count += keep;
@@ -187,40 +170,54 @@ struct CellGrid {
   // A Verlet row: the same filter over the row's particles at their current positions.
   template <bool Coincident, class F>
   KOKKOS_FORCEINLINE_FUNCTION void for_each_in_row(const Vec<D>& xi, int self, F& f) const {
-    constexpr int buffer = GEOSPH_FILTER_BUFFER;
-    int buf_j[buffer];
-    Real buf_r2[buffer];
-    Real buf_r[buffer][D];
-    int nbuf = 0;
+    Filter<F> filter(f);
     const int end = row_start(self + 1) - 1;  // each row keeps one spare slot (collect_row)
     for (int s = row_start(self); s < end; ++s) {
       const int j = row_nbr(s);
-      Vec<D> rij;
-      for (int a = 0; a < D; ++a) rij[a] = xi[a] - xl(j, a);
-      minimum_image(rij);
+      const Vec<D> rij = separation(xi, xl, j);
       const Real r2 = dot(rij, rij);
-      buf_j[nbuf] = j;
-      buf_r2[nbuf] = r2;
-      for (int a = 0; a < D; ++a) buf_r[nbuf][a] = rij[a];
-      nbuf += (r2 < support2) & (Coincident | (r2 > Real(0)));
-      if (nbuf == buffer) {
-        flush(buf_j, buf_r2, buf_r, nbuf, f);
-        nbuf = 0;
-      }
+      filter.offer(j, rij, r2, (r2 < support2) & (Coincident | (r2 > Real(0))));
     }
-    flush(buf_j, buf_r2, buf_r, nbuf, f);
+    filter.flush();
   }
 
  private:
-  template <class F>
-  KOKKOS_FORCEINLINE_FUNCTION static void flush(const int* buf_j, const Real* buf_r2,
-                                           const Real (*buf_r)[D], int nbuf, F& f) {
-    for (int k = 0; k < nbuf; ++k) {
-      Vec<D> rij;
-      for (int a = 0; a < D; ++a) rij[a] = buf_r[k][a];
-      f(buf_j[k], rij, math::sqrt(buf_r2[k]));
-    }
+  // xi - x(k), minimum image on periodic axes.
+  KOKKOS_FORCEINLINE_FUNCTION Vec<D> separation(const Vec<D>& xi, const VectorView<D>& x, int k) const {
+    Vec<D> rij;
+    for (int a = 0; a < D; ++a) rij[a] = xi[a] - x(k, a);
+    minimum_image(rij);
+    return rij;
   }
+
+  // Candidates pass a branch-free test into a small buffer, and the pair law f runs on the kept
+  // ones: whether a candidate is inside the support is close to a coin toss in a moving flow, and
+  // mispredicting it costs more than the test.
+  template <class F>
+  struct Filter {
+    F& f;
+    int n = 0;
+    int j_[GEOSPH_FILTER_BUFFER];
+    Real r2_[GEOSPH_FILTER_BUFFER];
+    Real r_[GEOSPH_FILTER_BUFFER][D];
+
+    KOKKOS_FORCEINLINE_FUNCTION explicit Filter(F& pair_law) : f(pair_law) {}
+    KOKKOS_FORCEINLINE_FUNCTION void offer(int j, const Vec<D>& rij, Real r2, bool keep) {
+      j_[n] = j;
+      r2_[n] = r2;
+      for (int a = 0; a < D; ++a) r_[n][a] = rij[a];
+      n += keep;
+      if (n == GEOSPH_FILTER_BUFFER) flush();
+    }
+    KOKKOS_FORCEINLINE_FUNCTION void flush() {
+      for (int k = 0; k < n; ++k) {
+        Vec<D> rij;
+        for (int a = 0; a < D; ++a) rij[a] = r_[k][a];
+        f(j_[k], rij, math::sqrt(r2_[k]));
+      }
+      n = 0;
+    }
+  };
 };
 
 // The grid over [lo, hi) for interaction radius `support` (host; allocates nothing yet), its cells
