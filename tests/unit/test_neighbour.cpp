@@ -153,7 +153,8 @@ TEST(Neighbour, DisplacementIsMinimumImage) {
   xh(1, 0) = Real(0.5);    xh(1, 1) = Real(0.502);
   Kokkos::deep_copy(x, xh);
   Kokkos::deep_copy(x0, x0h);
-  EXPECT_NEAR(double(max_displacement2(g, x, x0, 2)), 0.003 * 0.003, 1e-12);
+  // 0.003 through the boundary, not 0.997 (float positions: 2e-4 relative)
+  EXPECT_NEAR(double(max_displacement2(g, x, x0, 2)), 0.003 * 0.003, 2e-4 * 0.003 * 0.003);
 }
 
 // The counting sort lists indices by key, ascending inside a key (deterministic order).
