@@ -29,7 +29,7 @@ struct SoilMaterial {
   Real as_n;            // artificial stress exponent n of f_ij^n
   Real alpha, beta;     // Monaghan artificial viscosity between soil particles
   // as a solid carrier of the soil-water coupling (coupling/); unused for dry soil
-  Real grain_density;   // rho_g: a carrier's solid volume is m / rho_g
+  Real grain_density;   // rho_g: a carrier's solid volume is m / rho_g; 0: not a carrier (a film)
   Real grain_diameter;  // d (drag laws)
   Real permeability;    // k (Darcy drag)
   Real buoyancy_ratio;  // rho_w / rho_g of the pore water; 0 = dry soil (no buoyancy in wall stress)

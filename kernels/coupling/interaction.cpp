@@ -15,6 +15,11 @@ struct CarrierInteraction {
   KOKKOS_INLINE_FUNCTION void operator()(int a) const {
     const Vec<D> x_a = load<D>(P.x, a);
     const SoilMaterial s = soils(P.mat(a));
+    if (!(s.grain_density > Real(0))) {  // a film: no grains, no coupling (the water skips it)
+      store<D>(P.coupling_force, a, Vec<D>::zero());
+      P.water_weight(a) = 0;
+      return;
+    }
     Real S = 0, SW = 0, SP = 0;
     Vec<D> U = Vec<D>::zero(), U0 = Vec<D>::zero(), A = Vec<D>::zero();
     Vec<D> Gp = Vec<D>::zero(), Gv = Vec<D>::zero(), Gw = Vec<D>::zero();

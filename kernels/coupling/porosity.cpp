@@ -21,7 +21,8 @@ struct Porosity {
     Real solid = 0, water = 0, walls_in = 0;
     if (soil_i) {  // the carrier itself
       const Real W0 = cp.porosity_kernel.W(Real(0));
-      solid = W0 * P.m(i) / soils(P.mat(i)).grain_density;
+      const Real rg = soils(P.mat(i)).grain_density;
+      solid = rg > Real(0) ? W0 * P.m(i) / rg : Real(0);
     }
     grid.template for_each_neighbour<true>(x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
       const int kind_j = P.kind(j);
@@ -32,7 +33,8 @@ struct Porosity {
         return;
       }
       if (kind_j == int(Kind::Soil)) {
-        solid += W * P.m(j) / soils(P.mat(j)).grain_density;
+        const Real rg = soils(P.mat(j)).grain_density;  // 0: a film, no grains
+        if (rg > Real(0)) solid += W * P.m(j) / rg;
       } else if (soil_i) {
         water += W * P.m(j) / P.rho(j);
       }

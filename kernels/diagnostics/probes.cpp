@@ -265,6 +265,35 @@ Real particle_volume(const Particles<D>& P, int begin, int end) {
 }
 
 template <int D>
+Real mean_displacement(const Particles<D>& P, const CellGrid<D>& grid, int material, const Real* lo, const Real* hi,
+                       int axis, int& count) {
+  const Particles<D> Pc = P;
+  const CellGrid<D> g = grid;
+  Vec<D> blo, bhi;
+  for (int a = 0; a < D; ++a) {
+    blo[a] = lo[a];
+    bhi[a] = hi[a];
+  }
+  auto in_box = KOKKOS_LAMBDA(int i) {
+    bool in = material < 0 || Pc.mat(i) == material;
+    for (int a = 0; a < D; ++a) in = in && Pc.X(i, a) >= blo[a] && Pc.X(i, a) <= bhi[a];
+    return in;
+  };
+  const double n = probe_detail::ordered_sum("geosph::diagnostics::displacement_count", P.soil_begin(), P.soil_end(),
+                                             KOKKOS_LAMBDA(int i) { return in_box(i) ? Real(1) : Real(0); });
+  const double s = probe_detail::ordered_sum(
+      "geosph::diagnostics::displacement", P.soil_begin(), P.soil_end(), KOKKOS_LAMBDA(int i) {
+        if (!in_box(i)) return Real(0);
+        Vec<D> d;
+        for (int a = 0; a < D; ++a) d[a] = Pc.x(i, a) - Pc.X(i, a);
+        g.minimum_image(d);
+        return d[axis];
+      });
+  count = int(n);
+  return n > 0 ? Real(s / n) : Real(0);
+}
+
+template <int D>
 Real surface_elevation(const Particles<D>& P, Real at, Real half_width, Real top_offset) {
   Real best = -std::numeric_limits<Real>::infinity();
   if (P.fluid_end() <= P.fluid_begin()) return best;
@@ -345,6 +374,8 @@ template Real kinetic_energy<2>(const Particles<2>&, int, int);
 template Real kinetic_energy<3>(const Particles<3>&, int, int);
 template Real particle_volume<2>(const Particles<2>&, int, int);
 template Real particle_volume<3>(const Particles<3>&, int, int);
+template Real mean_displacement<2>(const Particles<2>&, const CellGrid<2>&, int, const Real*, const Real*, int, int&);
+template Real mean_displacement<3>(const Particles<3>&, const CellGrid<3>&, int, const Real*, const Real*, int, int&);
 template Real surface_elevation<2>(const Particles<2>&, Real, Real, Real);
 template Real surface_elevation<3>(const Particles<3>&, Real, Real, Real);
 template Real gauge_surface<2>(const Particles<2>&, const CellGrid<2>&, const SmoothingKernel<2>&, const Real*,

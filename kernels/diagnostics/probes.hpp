@@ -52,6 +52,13 @@ Real kinetic_energy(const Particles<D>& P, int begin, int end);
 template <int D>
 Real particle_volume(const Particles<D>& P, int begin, int end);
 
+// Mean displacement x - X along `axis` (minimum image on periodic axes) of the soil particles of
+// `material` (-1: any) whose reference position X lies in [lo, hi] on every axis; `count` gets
+// how many there are (the mean is 0 where none).
+template <int D>
+Real mean_displacement(const Particles<D>& P, const CellGrid<D>& grid, int material, const Real* lo, const Real* hi,
+                       int axis, int& count);
+
 // Free-surface elevation at horizontal position `at` (axis 0): the highest fluid particle whose
 // horizontal distance is below `half_width`, plus half a spacing `top_offset`; -inf if none.
 template <int D>

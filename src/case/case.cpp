@@ -85,7 +85,7 @@ void read_soil(Section& m, Case& c, SoilSpec& s) {
   if (!(s.psi >= 0 && s.psi <= s.phi)) m.fail("psi", "dilatancy angle in degrees, in [0, phi]");
   s.c = m.number("c", 0.0);
   if (!(s.c >= 0)) m.fail("c", "cohesion must be >= 0 (Pa)");
-  if (s.phi == 0 && s.c == 0) m.fail("c", "phi = 0 needs a cohesion c > 0 (else the soil has no strength)");
+  if (s.phi == 0 && s.c == 0) m.fail("c", "phi = 0 needs a cohesion c > 0 (else the soil has no strength; a layer meant to have none, a water film, is model = \"film\")");
   s.cone = m.text("cone", c.dimension == 2 ? "plane_strain" : "compression");
   if (s.cone != "plane_strain" && s.cone != "compression" && s.cone != "extension" && s.cone != "inscribed")
     m.fail("cone", "must be \"plane_strain\", \"compression\", \"extension\" or \"inscribed\"");
@@ -121,15 +121,37 @@ void read_soil(Section& m, Case& c, SoilSpec& s) {
   if (s.saturable()) s.density = (1 - s.porosity) * s.grain_density;
 }
 
+// model = "film": the water film between soil layers, as a layer with no shear strength (c = phi =
+// 0: the Drucker-Prager return keeps only the isotropic stress), which carries the weight above it
+// (K0 = 1: at rest the stress is isotropic). No artificial viscosity unless asked: the film should
+// shear freely.
+void read_film(Section& m, SoilSpec& s) {
+  s.film = true;
+  s.density = m.number("density", 1000.0);
+  if (!(s.density > 0)) m.fail("density", "must be > 0 (kg/m^3)");
+  s.E = m.number("E");
+  if (!(s.E > 0)) m.fail("E", "the layer's Young's modulus must be > 0 (Pa; with nu it sets its bulk modulus)");
+  s.nu = m.number("nu", 0.3);
+  if (!(s.nu >= 0 && s.nu < 0.5)) m.fail("nu", "Poisson's ratio must lie in [0, 0.5)");
+  s.phi = s.psi = s.c = 0;
+  s.cone = "plane_strain";
+  s.as_epsilon = m.number("artificial_stress", 0.5);
+  if (s.as_epsilon < 0) m.fail("artificial_stress", "must be >= 0 (0 = off)");
+  s.alpha = m.number("alpha", 0.0);
+  s.beta = 0;
+  if (s.alpha < 0) m.fail("alpha", "must be >= 0");
+  s.K0 = 1;
+}
+
 void read_materials(Section& root, Case& c) {
   Section mats = root.table("materials");
   const std::vector<std::string> names = mats.subtable_names();
-  const std::string known = "known: tait, drucker_prager, wall, grain";
+  const std::string known = "known: tait, drucker_prager, film, wall, grain";
   std::vector<std::string> fluid_names;  // pass 1: walls may name any fluid
   for (const auto& name : names) {
     const std::string model = mats.peek_text(name, "model");
     if (model == "tait") fluid_names.push_back(name);
-    else if (model != "wall" && model != "drucker_prager" && model != "grain") {
+    else if (model != "wall" && model != "drucker_prager" && model != "film" && model != "grain") {
       Section m = mats.table(name);
       m.text("model");  // missing or not a string: says so
       m.fail("model", "unknown model '" + model + "' (" + known + ")");
@@ -154,6 +176,11 @@ void read_materials(Section& root, Case& c) {
       SoilSpec s;
       s.name = name;
       read_soil(m, c, s);
+      c.soils.push_back(s);
+    } else if (model == "film") {
+      SoilSpec s;
+      s.name = name;
+      read_film(m, s);
       c.soils.push_back(s);
     } else if (model == "grain") {
       read_grain_material(m, c, name);
@@ -333,9 +360,20 @@ void read_probes(Section& root, Case& c) {
     } else if (type == "volume") {
       s.type = ProbeType::Volume;
       s.soil = of_kind();
+    } else if (type == "displacement") {
+      s.type = ProbeType::Displacement;
+      if (c.soils.empty()) p.fail("type", "displacement probes follow soil particles, and the case has no soil");
+      s.soil = true;
+      s.axis = p.integer("axis", 0);
+      if (s.axis < 0 || s.axis >= c.dimension) p.fail("axis", "must be 0 .. dimension - 1");
+      if (p.has("material")) s.material = material_index(p, c, "soil");
+      s.box_min = p.has("min") ? p.numbers("min", c.dimension) : std::vector<double>(c.dimension, -1e300);
+      s.box_max = p.has("max") ? p.numbers("max", c.dimension) : std::vector<double>(c.dimension, 1e300);
+      for (int a = 0; a < c.dimension; ++a)
+        if (!(s.box_min[a] < s.box_max[a])) p.fail("max", "must exceed min on every axis");
     } else if (!read_grain_probe(p, type, c, s)) {
       p.fail("type", "unknown probe type '" + type +
-                         "' (known: pressure, stress, surface, gauge, front, kinetic_energy, volume; for "
+                         "' (known: pressure, stress, surface, gauge, front, kinetic_energy, volume, displacement; for "
                          "grains kinetic_energy, rotational_energy, contacts, wall_contacts, coordination, "
                          "unbalanced_force, wall_stress, box_length, love_weber_stress, fabric, porosity)");
     }
@@ -476,6 +514,7 @@ void read_coupling(Section& root, Case& c) {
   for (const auto& r : c.regions) {
     if (!r.is_soil) continue;
     const SoilSpec& s = c.soils[r.material];
+    if (s.film) continue;  // not a carrier: the water passes it by
     const std::string where = c.file + ": [materials." + s.name + "] (soil of [geometry." + r.name + "]) ";
     if (!s.saturable())
       throw InputError(where + "needs grain_density and porosity: the case couples soil with water "
@@ -599,6 +638,13 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
       if (!(c.damping >= 0)) is.fail("damping", "must be >= 0 (1/s)");
       c.damping_until = is.number("damping_until", 2 * c.ramp_time);
       if (c.damping_until < 0) is.fail("damping_until", "must be >= 0 (s)");
+    }
+    if (c.initial_stress == InitialStress::Geostatic && (is.has("damping") || is.has("damping_until"))) {
+      // settling from the geostatic state: the soil damped until it finds its own equilibrium
+      c.damping = is.number("damping");
+      if (!(c.damping >= 0)) is.fail("damping", "must be >= 0 (1/s)");
+      c.damping_until = is.number("damping_until");
+      if (!(c.damping_until >= 0)) is.fail("damping_until", "must be >= 0 (s)");
     }
     is.finish();
   }

@@ -40,6 +40,9 @@ struct SoilSpec {
   double permeability = 0;   // intrinsic, m^2 (drag = darcy); 0 = from the other keys
   double hydraulic_conductivity = 0;  // m/s (drag = darcy), converted with the water's mu, rho, |g|
   bool fixed = false;        // a rigid, immobile skeleton (seepage tests): its particles never move
+  // model = "film": a layer that carries normal stress and no shear (c = phi = 0), a water film
+  // between soil layers; never a carrier of the coupling (no grains)
+  bool film = false;
   bool saturable() const { return grain_density > 0; }
 };
 
@@ -83,7 +86,7 @@ struct RegionSpec {
   bool hydrostatic = true; // fluid: initial density from the hydrostatic pressure
 };
 
-enum class ProbeType { Pressure, Stress, Surface, Gauge, Front, KineticEnergy, Volume,
+enum class ProbeType { Pressure, Stress, Surface, Gauge, Front, KineticEnergy, Volume, Displacement,
                        // grains
                        RotationalEnergy, Contacts, WallContacts, Coordination, UnbalancedForce,
                        WallStress, BoxLength, LoveWeber, Fabric, Porosity };
@@ -107,6 +110,11 @@ struct ProbeSpec {
   double min_fill = 0;        // front of soil: only particles whose kernel is this full (0 = all)
   double min_thickness = 0;   // front of soil: where the deposit is this thick (m; 0 = not used),
   double window = 0;          //   averaged over this length along the axis (m)
+  // displacement: mean (x - reference_position) along `axis` of the soil particles whose
+  // reference position lies in [box_min, box_max] (every axis; empty = no bound), of one material
+  // (`material`, -1 = any soil)
+  std::vector<double> box_min, box_max;
+  int material = -1;
 };
 
 enum class InitialStress { None, Geostatic, GravityRamp };
@@ -166,7 +174,7 @@ struct Case {
   // [initial_stress] (soil)
   InitialStress initial_stress = InitialStress::Geostatic;
   double ramp_time = 0;      // gravity_ramp: gravity grows linearly over this time
-  double damping = 0;        // gravity_ramp: 1/s, soil acceleration -= damping v ...
+  double damping = 0;        // gravity_ramp or geostatic: 1/s, soil acceleration -= damping v ...
   double damping_until = 0;  // ... until this time
 
   std::shared_ptr<ResolvedTable> resolved;  // every key read, as TOML (case/resolved_case.hpp)

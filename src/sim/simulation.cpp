@@ -1,6 +1,7 @@
 #include "sim/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -92,7 +93,7 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
         k_perm = s.hydraulic_conductivity * w.viscosity / (w.density * (gmag > 0 ? gmag : 9.81));
       if (k_perm == 0 && s.grain_diameter > 0)
         k_perm = std::pow(s.porosity, 3) * s.grain_diameter * s.grain_diameter / (150 * std::pow(1 - s.porosity, 2));
-      ratio = w.density / s.grain_density;
+      ratio = s.saturable() ? w.density / s.grain_density : 0.0;
     }
     sh(k) = SoilMaterial{Real(s.density),    el, DruckerPrager::make(s.c, s.phi * deg, s.psi * deg, fit),
                          Real(cp),           Real(s.as_epsilon), Real(s.as_n), Real(s.alpha), Real(s.beta),
@@ -180,9 +181,24 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
   auto p = Kokkos::create_mirror_view(P_.p);
   auto mat = Kokkos::create_mirror_view(P_.mat);
   auto kind = Kokkos::create_mirror_view(P_.kind);
-  std::vector<double> surface(c.regions.size(), -std::numeric_limits<double>::max());
+  // A fluid region's hydrostatic pressure counts depth from its own top in the particle's lattice
+  // column (a sloping water table, as under a sloping ground surface, keeps its slope; a flat top
+  // is one level). Columns are counted from the region's lowest corner (set_initial_stress says why).
+  std::vector<std::array<double, 2>> corner(c.regions.size(), {1e300, 1e300});
   for (int i = 0; i < n; ++i)
-    surface[hp.region[i]] = std::max(surface[hp.region[i]], hp.x[i][D - 1] + 0.5 * dp);
+    for (int a = 0; a < D - 1; ++a) corner[hp.region[i]][a] = std::min(corner[hp.region[i]][a], double(hp.x[i][a]));
+  auto column_of = [&](int i) {
+    const auto& o = corner[hp.region[i]];
+    return std::array<long long, 3>{hp.region[i], std::llround((hp.x[i][0] - o[0]) / dp),
+                                    D == 3 ? std::llround((hp.x[i][1] - o[1]) / dp) : 0};
+  };
+  std::map<std::array<long long, 3>, double> surface;
+  for (int i = 0; i < n; ++i) {
+    if (hp.kind[i] != int(Kind::Fluid)) continue;
+    const double top = hp.x[i][D - 1] + 0.5 * dp;
+    auto it = surface.emplace(column_of(i), top).first;
+    it->second = std::max(it->second, top);
+  }
   const double wall_rho = wall_mass_density(c);
   for (int i = 0; i < n; ++i) {
     for (int a = 0; a < D; ++a) {
@@ -214,7 +230,7 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
     m(i) = Real(c.fluids[fl].density * dpD);
     double pi = 0;
     if (!wall && c.regions[hp.region[i]].hydrostatic)
-      pi = c.fluids[fl].density * (-c.gravity[D - 1]) * (surface[hp.region[i]] - hp.x[i][D - 1]);
+      pi = c.fluids[fl].density * (-c.gravity[D - 1]) * (surface[column_of(i)] - hp.x[i][D - 1]);
     p(i) = Real(std::max(0.0, pi));
     rho(i) = tait_density(f, p(i));
   }
@@ -279,6 +295,13 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
       across = hi >= lo ? hi - lo + dp : 1;
     }
     probe_across_.push_back(across);
+  }
+
+  for (const auto& pr : c.probes) {
+    int selected = 0;
+    if (pr.type == ProbeType::Displacement) probe_displacement(pr, &selected);
+    if (pr.type == ProbeType::Displacement && selected == 0)
+      throw InputError(c.file + ": [probes." + pr.name + "] selects no soil particle (its min, max and material)");
   }
 
   int npressure = 0, nstress = 0;
@@ -372,6 +395,8 @@ void Simulation<D>::set_time(double t) {
   if (case_.initial_stress == InitialStress::GravityRamp) {
     const double f = std::min(1.0, t / case_.ramp_time);
     for (int a = 0; a < D; ++a) prm_.gravity[a] = Real(f * case_.gravity[a]);
+    prm_.damping = Real(t < case_.damping_until ? case_.damping : 0.0);
+  } else if (case_.initial_stress == InitialStress::Geostatic) {  // settling, when asked
     prm_.damping = Real(t < case_.damping_until ? case_.damping : 0.0);
   }
 }
@@ -603,6 +628,19 @@ void Simulation<D>::check_state() {
 }
 
 template <int D>
+double Simulation<D>::probe_displacement(const ProbeSpec& pr, int* count) const {
+  Real lo[D], hi[D];
+  for (int a = 0; a < D; ++a) {
+    lo[a] = Real(std::max(pr.box_min[a], -1e30));
+    hi[a] = Real(std::min(pr.box_max[a], 1e30));
+  }
+  int n = 0;
+  const double d = mean_displacement(P_, grid_, pr.material, lo, hi, pr.axis, n);
+  if (count) *count = n;
+  return d;
+}
+
+template <int D>
 std::vector<double> Simulation<D>::probe_values() {
   bool needs_grid = probe_points_.extent(0) > 0 || stress_points_.extent(0) > 0;
   for (const auto& pr : case_.probes)
@@ -640,6 +678,7 @@ std::vector<double> Simulation<D>::probe_values() {
         }
         break;
       case ProbeType::Volume: out.push_back(particle_volume(P_, b, e)); break;
+      case ProbeType::Displacement: out.push_back(probe_displacement(pr, nullptr)); break;
       case ProbeType::Surface:
         out.push_back(surface_elevation(P_, Real(pr.x), prm_.kernel.h, Real(0.5 * case_.dp)));
         break;
@@ -723,6 +762,25 @@ SnapshotData Simulation<D>::capture(int index) const {
     else to_host(view, n, f.real);
     s.fields.push_back(std::move(f));
   });
+  if (P_.soil_fields) {  // displacement from the reference position (soil; 0 elsewhere), not read back
+    SnapshotField f;
+    f.name = "displacement";
+    f.shown = FieldIo::Shown::Vector;
+    f.cols = 3;
+    std::vector<Real> X;
+    to_host(P_.X, n, X);
+    const SnapshotField* x = s.find("position");
+    const std::vector<int>& kind = s.ints("kind");
+    f.real.assign(3 * std::size_t(n), Real(0));
+    for (int i = 0; i < n; ++i) {
+      if (kind[i] != int(Kind::Soil)) continue;
+      Vec<D> d;
+      for (int a = 0; a < D; ++a) d[a] = x->real[3 * i + a] - X[3 * i + a];
+      grid_.minimum_image(d);
+      for (int a = 0; a < D; ++a) f.real[3 * i + a] = d[a];
+    }
+    s.fields.push_back(std::move(f));
+  }
   return s;
 }
 

@@ -104,6 +104,7 @@ class Simulation {
   void check_state();  // scan soil and fluid; throw RunError on the first bad particle
   bool remove_escaped();  // remove the soil and fluid outside the domain; false if there were none
   void set_initial_stress(const HostParticles& hp);  // geostatic sigma of the soil (host, once)
+  double probe_displacement(const ProbeSpec& pr, int* count) const;  // mean soil displacement in the probe's box
   void fill_pores();  // fresh start: water in the soil takes rho~ = n rho_w(p) and m = rho~ dp^D
 
   Case case_;

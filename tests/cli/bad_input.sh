@@ -56,6 +56,14 @@ expect_failure soil_density_and_grains "materials.sand.density.*give density .dr
   check "cases/submerged_column_2d.toml" --set materials.sand.density=1500
 expect_failure permeability_without_darcy "gives a permeability, which only \\[coupling\\] drag = \"darcy\" uses" \
   check "cases/submerged_column_2d.toml" --set materials.sand.permeability=1e-9
+film=cases/water_film/block_on_film_2d.toml
+expect_failure displacement_selects_nothing "\\[probes.block_u\\] selects no soil particle" \
+  check $film --set 'probes.block_u.min=[0.0, 1.0]' --set 'probes.block_u.max=[0.4, 2.0]'
+expect_failure displacement_unknown_material "key 'probes.block_u.material' 'cup' is not a soil material" \
+  check $film --set probes.block_u.material=cup
+expect_failure film_without_E "key 'materials.film.E'" check $film --set materials.film.E=-1
+expect_failure strengthless_soil "key 'materials.sand.c' phi = 0 needs a cohesion c > 0 .*model = \"film\"" \
+  check $film --set materials.sand.phi=0
 mot=(--set motion.m.type=translation --set 'motion.m.direction=[1.0, 0.0]' --set motion.m.ramp=1)
 expect_failure motion_unknown_region "key 'motion.m.regions' names no region \\[geometry.nope\\]" \
   check $still "${mot[@]}" --set 'motion.m.regions=["nope"]' --set motion.m.velocity=1
