@@ -48,12 +48,13 @@ geosph_gtest(regression_escaped regression/test_escaped.cpp)
 geosph_gtest(regression_submerged_slope regression/test_submerged_slope.cpp)
 geosph_gtest(regression_dem_servo regression/test_dem_servo.cpp)
 geosph_gtest(regression_neighbour_rows regression/test_neighbour_rows.cpp)
+geosph_gtest(regression_water_film regression/test_water_film.cpp)
 set_tests_properties(regression_still_water regression_dam_break regression_restart
                      regression_soil_wave regression_soil_at_rest regression_soil_collapse
                      regression_moving_walls regression_seepage
                      regression_submerged_column regression_undrained
                      regression_landslide_wave regression_heave regression_escaped regression_submerged_slope
-                     regression_dem_servo regression_neighbour_rows PROPERTIES LABELS regression)
+                     regression_dem_servo regression_neighbour_rows regression_water_film PROPERTIES LABELS regression)
 
 add_test(NAME cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:geosph>

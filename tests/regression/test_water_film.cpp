@@ -1,0 +1,116 @@
+// A cohesive block on a water film over a sand bed (cases/water_film/block_on_film_2d.toml, issue
+// 16): an infinite layer (periodic along the slope) under gravity tilted by theta. The film is the
+// water_film models' representation, a layer of model = "film" (no shear strength), 3 dp thick.
+//   Tilted 15 deg with the film: the block accelerates at g sin(theta) (2.539 m/s^2); gate 10 %
+//   on the acceleration fitted to u = a t^2 / 2 over the first 0.2 s. A real 0.02 m water film
+//   would resist with mu U / t <= 1e-3 * 0.51 / 0.02 = 0.026 Pa against the block's driving
+//   rho g H sin(theta) = 457 Pa (6e-5): left out. The bed stays (< 0.1 mm).
+//   Level with the film: no lateral displacement (< 0.01 mm).
+//   Tilted 15 deg on the dry bed (the film layer made sand): below the sand's Drucker-Prager angle
+//   phi* = atan(3 alpha_phi) = 25.6 deg (phi = 30), the bed only shears elastically and holds:
+//   the block moves less than 1 % of the free slide (0.5 mm) and less than 0.1 mm over 0.1-0.2 s;
+//   tilted 30 deg, past phi*, the same bed fails and the block moves more than 5 mm by 0.2 s.
+// Measured: a = g sin(theta) +0.1 %, bed 0.03 mm; level 0; dry 0.09 mm at 15 deg, 18 mm at 30 deg
+// (docs/validation/water_film.md). Four runs of ~1,100 particles, 0.2 s: about 12 s.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "case/case.hpp"
+#include "sim/run.hpp"
+
+namespace geosph {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+struct Series {
+  std::vector<double> t, block, bed;
+};
+
+Series run_block(const std::vector<std::string>& sets, const std::string& tag) {
+  const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/water_film/block_on_film_2d.toml", sets);
+  RunOptions opt;
+  opt.out_dir = std::string(GEOSPH_TEST_OUTPUT) + "/water_film_" + tag;
+  opt.quiet = true;
+  const RunResult r = run_case(c, opt);
+  EXPECT_EQ(r.status, 0);
+  int kb = -1, ks = -1;
+  for (std::size_t k = 0; k < r.probe_names.size(); ++k) {
+    if (r.probe_names[k] == "block_u") kb = int(k);
+    if (r.probe_names[k] == "bed_u") ks = int(k);
+  }
+  EXPECT_GE(kb, 0);
+  EXPECT_GE(ks, 0);
+  Series s;
+  for (const auto& row : r.probes) {
+    s.t.push_back(row[0]);
+    s.block.push_back(row[1 + kb]);
+    s.bed.push_back(row[1 + ks]);
+  }
+  return s;
+}
+
+double at(const Series& s, const std::vector<double>& u, double t) {
+  std::size_t best = 0;
+  for (std::size_t k = 0; k < s.t.size(); ++k)
+    if (std::fabs(s.t[k] - t) < std::fabs(s.t[best] - t)) best = k;
+  return u[best];
+}
+
+double largest(const std::vector<double>& u) {
+  double m = 0;
+  for (double v : u) m = std::max(m, std::fabs(v));
+  return m;
+}
+
+TEST(WaterFilm, BlockSlidesAtGSinThetaOnTheFilm) {
+  const Series s = run_block({"geometry.theta=15"}, "tilted");
+  ASSERT_GE(s.t.size(), 20u);
+  double num = 0, den = 0;  // least squares of u = a t^2 / 2
+  for (std::size_t k = 0; k < s.t.size(); ++k) {
+    const double t2 = s.t[k] * s.t[k];
+    num += s.block[k] * 0.5 * t2;
+    den += 0.25 * t2 * t2;
+  }
+  const double a = num / den, expected = 9.81 * std::sin(15 * pi / 180);
+  const double viscous = 1e-3 * (expected * 0.2) / 0.02, driving = 1800 * 9.81 * 0.1 * std::sin(15 * pi / 180);
+  std::printf("block on the film at 15 deg: a = %.4f m/s^2 (g sin theta %.4f, %+.2f %%), moved %.2f mm by 0.2 s; "
+              "bed %.3f mm; a real film's viscous drag would be %.3g of the driving stress\n",
+              a, expected, 100 * (a / expected - 1), 1e3 * s.block.back(), 1e3 * largest(s.bed), viscous / driving);
+  EXPECT_NEAR(a, expected, 0.10 * expected);
+  EXPECT_LT(largest(s.bed), 1e-4) << "the bed under the film must not move";
+}
+
+TEST(WaterFilm, BlockStaysWhenLevel) {
+  const Series s = run_block({"geometry.theta=0"}, "level");
+  ASSERT_GE(s.t.size(), 20u);
+  std::printf("block on the film, level: largest lateral displacement %.3g mm (bed %.3g mm)\n",
+              1e3 * largest(s.block), 1e3 * largest(s.bed));
+  EXPECT_LT(largest(s.block), 1e-5);
+  EXPECT_LT(largest(s.bed), 1e-5);
+}
+
+TEST(WaterFilm, BlockHoldsOnTheDryBedBelowTheFrictionAngle) {
+  const double t = std::tan(30 * pi / 180), phi_star = std::atan(3 * t / std::sqrt(9 + 12 * t * t)) * 180 / pi;
+  ASSERT_GT(phi_star, 15.0);
+  const Series s = run_block({"geometry.theta=15", "geometry.film_layer.material=sand"}, "dry");
+  ASSERT_GE(s.t.size(), 20u);
+  const double free_slide = 0.5 * 9.81 * std::sin(15 * pi / 180) * 0.04;
+  const double late = std::fabs(at(s, s.block, 0.2) - at(s, s.block, 0.1));
+  std::printf("block on the dry bed at 15 deg (phi* = %.1f deg): largest displacement %.3f mm (%.2f %% of the "
+              "free slide), %.4f mm over 0.1-0.2 s\n",
+              phi_star, 1e3 * largest(s.block), 100 * largest(s.block) / free_slide, 1e3 * late);
+  EXPECT_LT(largest(s.block), 0.01 * free_slide);
+  EXPECT_LT(late, 1e-4);
+  // and the same bed tilted past phi* fails in shear and carries the block off
+  const Series steep = run_block({"geometry.theta=30", "geometry.film_layer.material=sand"}, "dry_steep");
+  std::printf("block on the dry bed at 30 deg: moved %.2f mm by 0.2 s\n", 1e3 * steep.block.back());
+  EXPECT_GT(steep.block.back(), 5e-3) << "the dry bed tilted past phi* must fail";
+}
+
+}  // namespace
+}  // namespace geosph
