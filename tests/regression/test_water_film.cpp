@@ -7,7 +7,7 @@
 //   rho g H sin(theta) = 457 Pa (6e-5): left out. The bed stays (< 0.1 mm).
 //   Level with the film: no lateral displacement (< 0.01 mm).
 //   Tilted 15 deg on the dry bed (the film layer made sand): below the sand's Drucker-Prager angle
-//   phi* = atan(3 alpha_phi) = 25.6 deg (phi = 30), the bed only shears elastically and holds:
+//   phi* = atan(3 alpha_phi) = 25.7 deg (phi = 30), the bed only shears elastically and holds:
 //   the block moves less than 1 % of the free slide (0.5 mm) and less than 0.1 mm over 0.1-0.2 s;
 //   tilted 30 deg, past phi*, the same bed fails and the block moves more than 5 mm by 0.2 s.
 // Measured: a = g sin(theta) +0.1 %, bed 0.03 mm; level 0; dry 0.09 mm at 15 deg, 18 mm at 30 deg
