@@ -26,8 +26,11 @@ import os
 import sys
 import tomllib
 
-import h5py
-import numpy as np
+try:
+    import h5py
+    import numpy as np
+except ImportError as e:  # Debian: apt-get install python3-h5py (numpy comes with it)
+    sys.exit(f"water_film_report.py needs h5py and numpy ({e}): apt-get install python3-h5py")
 
 
 def read_case(run):
@@ -144,10 +147,19 @@ def read_probes(run):
     return {k: np.array(v) for k, v in probes.items()}
 
 
+def pyplot():
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        sys.exit("water_film_report.py: the PNGs need matplotlib (apt-get install python3-matplotlib); "
+                 "--no-png writes the CSV files only")
+    return plt
+
+
 def compare(png, runs):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig, axes = plt.subplots(1, len(runs), figsize=(3.6 * len(runs), 3.6), sharey=True)
     for ax, run in zip(np.atleast_1d(axes), runs):
         if not os.path.isfile(os.path.join(run, "probes.csv")):
@@ -230,9 +242,7 @@ def main():
               f"{1e3 * top.max():.1f} mm), the sand below {1e3 * below[-1]:.1f} mm (largest {1e3 * np.abs(below).max():.1f} mm)")
     if a.no_png:
         return
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     sec_list = a.sections.split(",")
     fig, axes = plt.subplots(1, len(sec_list), figsize=(4.5 * len(sec_list), 5), sharey=True)
     for ax, sec in zip(np.atleast_1d(axes), sec_list):
