@@ -185,16 +185,18 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
   double next_probe = (std::floor(sim.time() / c.probe_every + 1e-9) + 1) * c.probe_every;
 
   if (!opt.quiet) {
-    if constexpr (is_sph<Sim>)
+    if constexpr (is_sph<Sim>) {
       std::cerr << "geosph: " << c.file << ": " << D << "D, " << sim.particles() << " particles (wall "
                 << sim.walls() << ", soil " << sim.soil() << ", fluid " << sim.fluid() << "), h = " << sim.smoothing_length()
                 << " m, c0 = " << sim.sound_speed() << " m/s, " << backend_threads() << " "
                 << backend_name() << " thread(s); output in " << opt.out_dir << "\n";
-    else
+      for (const std::string& w : sim.warnings()) std::cerr << "geosph: warning: " << c.file << ": " << w << "\n";
+    } else {
       std::cerr << "geosph: " << c.file << ": " << D << "D, " << sim.particles() << " grains, dt = "
                 << sim.time_step() << " s (" << sim.time_step() / sim.critical_time()
                 << " x the Rayleigh time), skin " << sim.skin() << " m, " << backend_threads() << " "
                 << backend_name() << " thread(s); output in " << opt.out_dir << "\n";
+    }
   }
   const bool tty = !opt.quiet && ::isatty(2);
   const double t_start = sim.time();

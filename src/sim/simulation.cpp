@@ -80,6 +80,8 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
                                  : s.cone == "extension"   ? DruckerPragerFit::Extension
                                                            : DruckerPragerFit::Inscribed;
     const ElasticModuli el = ElasticModuli::from_young(s.E, s.nu);
+    if (c.initial_stress == InitialStress::Geostatic && !s.film)
+      warn_geostatic_yield(s, DruckerPrager::make(0.0, s.phi * deg, s.psi * deg, fit));
     const double cp = std::sqrt((double(el.K) + 4.0 / 3.0 * double(el.G)) / s.density);
     c_soil_.push_back(cp);
     c_soil_max_ = std::max(c_soil_max_, cp);
@@ -329,6 +331,29 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
   Kokkos::deep_copy(probe_points_, pp);
   Kokkos::deep_copy(stress_points_, sp);
   Kokkos::deep_copy(stress_components_, sc);
+}
+
+// The geostatic state sigma_h = K0 sigma_v against the cohesionless part of the yield cone: outside
+// it (f > 0 for a unit sigma_v) the soil starts at yield wherever its cohesion does not hold it
+// (nu = 0.3 gives K0 = 0.43, outside the plane-strain cone of phi = 30 deg). Said once, at set-up.
+template <int D>
+void Simulation<D>::warn_geostatic_yield(const SoilSpec& s, const DruckerPrager& cone) {
+  auto f = [&](double K0) {
+    SymTensor t{Real(-K0), Real(-K0), Real(-K0), 0, 0, 0};
+    (D == 2 ? t.yy : t.zz) = Real(-1);
+    return double(cone.yield(t));
+  };
+  const double K0 = s.K0 > 0 ? s.K0 : s.nu / (1 - s.nu);
+  if (!(f(K0) > 1e-9) || !(f(1.0) < 0)) return;
+  double lo = K0, hi = 1.0;  // f falls as K0 rises to 1 (isotropic): the smallest K0 inside
+  for (int k = 0; k < 60; ++k) (f(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+  std::ostringstream w;
+  w.precision(3);
+  w << "[materials." << s.name << "]: the geostatic K0 = " << K0 << (s.K0 > 0 ? "" : " (nu / (1 - nu))")
+    << " lies outside its Drucker-Prager cone (phi = " << s.phi << " deg, " << s.cone
+    << "): the soil starts at yield where its cohesion does not hold it; K0 >= " << hi
+    << " starts inside (Jaky's 1 - sin(phi) = " << 1 - std::sin(s.phi * math::pi / 180) << ")";
+  warnings_.push_back(w.str());
 }
 
 // Geostatic stress: sigma_v = -(g rho dz summed over the soil above, in the particle's lattice

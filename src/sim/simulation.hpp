@@ -66,6 +66,7 @@ class Simulation {
   const Case& config() const { return case_; }
   // Speed of sound each fluid ended up with (given, or 10 x the expected maximum speed).
   const std::vector<double>& fluid_sound_speeds() const { return c0_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }  // set-up warnings, for the user
 
   // Direct access for tests and benchmarks.
   // One force evaluation at the current state and time; update = false uses grid() as it is
@@ -104,10 +105,12 @@ class Simulation {
   void check_state();  // scan soil and fluid; throw RunError on the first bad particle
   bool remove_escaped();  // remove the soil and fluid outside the domain; false if there were none
   void set_initial_stress(const HostParticles& hp);  // geostatic sigma of the soil (host, once)
+  void warn_geostatic_yield(const SoilSpec& s, const DruckerPrager& cone);  // adds to warnings_
   double probe_displacement(const ProbeSpec& pr, int* count) const;  // mean soil displacement in the probe's box
   void fill_pores();  // fresh start: water in the soil takes rho~ = n rho_w(p) and m = rho~ dp^D
 
   Case case_;
+  std::vector<std::string> warnings_;
   Particles<D> P_;
   CellGrid<D> grid_;     // every particle, SPH support; Verlet rows unless [sph] neighbour_skin = 0
   double skin_ = 0;      // Verlet skin (m)

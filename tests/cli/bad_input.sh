@@ -64,6 +64,20 @@ expect_failure displacement_unknown_material "key 'probes.block_u.material' 'cup
 expect_failure film_without_E "key 'materials.film.E'" check $film --set materials.film.E=-1
 expect_failure strengthless_soil "key 'materials.sand.c' phi = 0 needs a cohesion c > 0 .*model = \"film\"" \
   check $film --set materials.sand.phi=0
+# a warning, not a failure: the default geostatic K0 = nu / (1 - nu) = 0.43 lies outside the
+# plane-strain cone of phi = 30 deg; Jaky's K0 = 0.5 is inside (no warning)
+warn=$("$geosph" run $film --set time.end=0.0005 --out "$work/w" 2>&1 >/dev/null); rc=$?
+if [ "$rc" -eq 0 ] && grep -q "warning: .*\[materials.sand\]: the geostatic K0 = 0.429 .*outside its Drucker-Prager cone.*K0 >= 0.465" <<<"$warn"; then
+  echo "ok   geostatic_k0_warning"; passed=$((passed + 1))
+else
+  echo "FAIL geostatic_k0_warning: exit $rc, stderr: $warn"; failures=$((failures + 1))
+fi
+warn=$("$geosph" run $film --set time.end=0.0005 --set materials.sand.K0=0.5 --out "$work/w" 2>&1 >/dev/null)
+if grep -q "materials.sand\]: the geostatic K0" <<<"$warn"; then
+  echo "FAIL geostatic_k0_inside: warned for K0 = 0.5: $warn"; failures=$((failures + 1))
+else
+  echo "ok   geostatic_k0_inside"; passed=$((passed + 1))
+fi
 mot=(--set motion.m.type=translation --set 'motion.m.direction=[1.0, 0.0]' --set motion.m.ramp=1)
 expect_failure motion_unknown_region "key 'motion.m.regions' names no region \\[geometry.nope\\]" \
   check $still "${mot[@]}" --set 'motion.m.regions=["nope"]' --set motion.m.velocity=1
