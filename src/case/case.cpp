@@ -67,6 +67,19 @@ void read_viscosity(Section& s, double& alpha, double& beta) {
   if (alpha < 0 || beta < 0) s.fail("alpha", "alpha and beta must be >= 0");
 }
 
+// Keys a soil and a film share: E, nu, artificial stress.
+// A soil must give nu; a film defaults it (only its bulk modulus matters).
+void read_elastic(Section& m, SoilSpec& s, bool film) {
+  s.E = m.number("E");
+  if (!(s.E > 0))
+    m.fail("E", film ? "the layer's Young's modulus must be > 0 (Pa; with nu it sets its bulk modulus)"
+                     : "Young's modulus must be > 0 (Pa)");
+  s.nu = film ? m.number("nu", 0.3) : m.number("nu");
+  if (!(s.nu >= 0 && s.nu < 0.5)) m.fail("nu", "Poisson's ratio must lie in [0, 0.5)");
+  s.as_epsilon = m.number("artificial_stress", 0.5);
+  if (s.as_epsilon < 0) m.fail("artificial_stress", "must be >= 0 (0 = off)");
+}
+
 void read_soil(Section& m, Case& c, SoilSpec& s) {
   if (m.has("grain_density") && m.has("density"))
     m.fail("density", "give density (dry soil) or grain_density with porosity (density = (1 - porosity) "
@@ -75,10 +88,7 @@ void read_soil(Section& m, Case& c, SoilSpec& s) {
     s.density = m.number("density");
     if (!(s.density > 0)) m.fail("density", "must be > 0 (kg/m^3)");
   }
-  s.E = m.number("E");
-  if (!(s.E > 0)) m.fail("E", "Young's modulus must be > 0 (Pa)");
-  s.nu = m.number("nu");
-  if (!(s.nu >= 0 && s.nu < 0.5)) m.fail("nu", "Poisson's ratio must lie in [0, 0.5)");
+  read_elastic(m, s, false);
   s.phi = m.number("phi");
   if (!(s.phi >= 0 && s.phi < 90)) m.fail("phi", "friction angle in degrees, in [0, 90)");
   s.psi = m.number("psi", 0.0);
@@ -89,8 +99,6 @@ void read_soil(Section& m, Case& c, SoilSpec& s) {
   s.cone = m.text("cone", c.dimension == 2 ? "plane_strain" : "compression");
   if (s.cone != "plane_strain" && s.cone != "compression" && s.cone != "extension" && s.cone != "inscribed")
     m.fail("cone", "must be \"plane_strain\", \"compression\", \"extension\" or \"inscribed\"");
-  s.as_epsilon = m.number("artificial_stress", 0.5);
-  if (s.as_epsilon < 0) m.fail("artificial_stress", "must be >= 0 (0 = off)");
   s.as_n = m.number("artificial_stress_n", 2.55);
   if (!(s.as_n > 0)) m.fail("artificial_stress_n", "must be > 0");
   read_viscosity(m, s.alpha, s.beta);
@@ -129,14 +137,9 @@ void read_film(Section& m, SoilSpec& s) {
   s.film = true;
   s.density = m.number("density", 1000.0);
   if (!(s.density > 0)) m.fail("density", "must be > 0 (kg/m^3)");
-  s.E = m.number("E");
-  if (!(s.E > 0)) m.fail("E", "the layer's Young's modulus must be > 0 (Pa; with nu it sets its bulk modulus)");
-  s.nu = m.number("nu", 0.3);
-  if (!(s.nu >= 0 && s.nu < 0.5)) m.fail("nu", "Poisson's ratio must lie in [0, 0.5)");
+  read_elastic(m, s, true);
   s.phi = s.psi = s.c = 0;
   s.cone = "plane_strain";
-  s.as_epsilon = m.number("artificial_stress", 0.5);
-  if (s.as_epsilon < 0) m.fail("artificial_stress", "must be >= 0 (0 = off)");
   s.alpha = m.number("alpha", 0.0);
   s.beta = 0;
   if (s.alpha < 0) m.fail("alpha", "must be >= 0");

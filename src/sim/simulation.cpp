@@ -792,8 +792,7 @@ SnapshotData Simulation<D>::capture(int index) const {
     f.name = "displacement";
     f.shown = FieldIo::Shown::Vector;
     f.cols = 3;
-    std::vector<Real> X;
-    to_host(P_.X, n, X);
+    const std::vector<Real>& X = s.real("reference_position");  // captured above, N x 3
     const SnapshotField* x = s.find("position");
     const std::vector<int>& kind = s.ints("kind");
     f.real.assign(3 * std::size_t(n), Real(0));
