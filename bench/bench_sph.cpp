@@ -23,7 +23,7 @@ void BM_NeighbourBuild(benchmark::State& state) {
   state.counters["particles"] = P.n;
 }
 
-// The Verlet rows (support + skin) of every particle: a cell list, a counting and a filling scan.
+// The Verlet rows (support + skin) of every particle: a cell list and one filling scan.
 template <int D>
 void BM_VerletRows(benchmark::State& state) {
   auto sim = dam_break<D>(int(state.range(0)));
@@ -35,8 +35,11 @@ void BM_VerletRows(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * P.n);
   state.counters["particles"] = P.n;
   int entries = 0;
-  Kokkos::deep_copy(entries, Kokkos::subview(sim->grid().row_start, P.n));
-  state.counters["row entries/particle"] = double(entries - P.n) / P.n;  // less each row's spare slot
+  auto count = sim->grid().row_count;
+  Kokkos::parallel_reduce(
+      "bench::row_entries", Kokkos::RangePolicy<>(0, P.n), KOKKOS_LAMBDA(int i, int& e) { e += count(i); }, entries);
+  state.counters["row entries/particle"] = double(entries) / P.n;
+  state.counters["row stride"] = sim->grid().row_stride;
 }
 
 template <int D>

@@ -47,9 +47,13 @@ struct CellGrid {
   IntView counts;      // scratch for the counting sort (ncells)
   VectorView<D> xs;    // positions in `sorted` order: the distance test streams them contiguously
   int rows = 0;          // particles [0, rows) have a Verlet row; 0: every query scans cells
-  IntView row_start;     // rows + 1 offsets into row_nbr (a row ends one slot before the next starts)
-  IntView row_nbr;       // each row's particles, in the build's cell-scan order
+  int row_stride = 0;    // slots per row in row_nbr: the longest row the build allowed + 1 spare
+  IntView row_count;     // entries in each row
+  IntView row_nbr;       // row i at [i row_stride, i row_stride + row_count(i)), in the build's cell-scan order
   VectorView<D> xl;      // current positions, for the rows' distance tests
+
+  KOKKOS_INLINE_FUNCTION int row_begin(int i) const { return i * row_stride; }
+  KOKKOS_INLINE_FUNCTION int row_end(int i) const { return i * row_stride + row_count(i); }
 
   KOKKOS_INLINE_FUNCTION int axis_cell(Real xa, int a) const {
     int c = int(math::floor((xa - lo[a]) * inv_cell[a]));
@@ -150,16 +154,17 @@ struct CellGrid {
   }
 
   // The rows' build: the particles other than self within the rows' radius of xi (coincident ones
-  // included), counted (out = nullptr) or written to out[0..count] in cell-scan order. Each
-  // candidate is written before the test decides whether to keep it, so out needs one spare slot.
-  KOKKOS_FORCEINLINE_FUNCTION int collect_row(const Vec<D>& xi, int self, int* out) const {
+  // included), in cell-scan order, written to out[0..min(count, cap)) and counted in full (a count
+  // above cap says the row did not fit). Each candidate is written before the test decides whether
+  // to keep it, so out needs one spare slot after cap.
+  KOKKOS_FORCEINLINE_FUNCTION int collect_row(const Vec<D>& xi, int self, int* out, int cap) const {
     int count = 0;
     auto range = [&](int begin, int end) GEOSPH_INLINE_LAMBDA {
       for (int s = begin; s < end; ++s) {
         const int j = sorted(s);
         const Vec<D> rij = separation(xi, xs, s);
         const bool keep = (dot(rij, rij) < list2) & (j != self);
-        if (out) out[count] = j;
+        out[count < cap ? count : cap] = j;
         count += keep;
       }
     };
@@ -171,8 +176,8 @@ struct CellGrid {
   template <bool Coincident, class F>
   KOKKOS_FORCEINLINE_FUNCTION void for_each_in_row(const Vec<D>& xi, int self, F& f) const {
     Filter<F> filter(f);
-    const int end = row_start(self + 1) - 1;  // each row keeps one spare slot (collect_row)
-    for (int s = row_start(self); s < end; ++s) {
+    const int end = row_end(self);
+    for (int s = row_begin(self); s < end; ++s) {
       const int j = row_nbr(s);
       const Vec<D> rij = separation(xi, xl, j);
       const Real r2 = dot(rij, rij);
@@ -233,8 +238,9 @@ void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n);
 
 // Builds the Verlet rows of particles [0, n) from positions x_build (a cell list of them first;
 // rows in cell-scan order, the particle itself left out, coincident particles kept), and points
-// the rows' distance tests at x_now. Deterministic for any thread count. Grows row_nbr with 25 %
-// headroom when it is short (allocation only then).
+// the rows' distance tests at x_now. One scan of the candidates into rows of a fixed stride; a row
+// longer than the stride widens it (to the longest row + 1/8) and the scan runs again (allocation
+// only then). Deterministic for any thread count.
 template <int D>
 void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const VectorView<D>& x_now, int n);
 

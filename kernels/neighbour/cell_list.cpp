@@ -93,28 +93,39 @@ template <int D>
 void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const VectorView<D>& x_now, int n) {
   grid.rows = 0;  // the build's own cell scans must not walk old rows
   build_cell_list(grid, x_build, n);
-  if (int(grid.row_start.extent(0)) < n + 1) grid.row_start = IntView("geosph::row_start", n + 1);
-  const CellGrid<D> g = grid;
-  auto start = grid.row_start;
-  Kokkos::parallel_for(
-      "geosph::neighbour::row_count", Kokkos::RangePolicy<>(0, n),
-      KOKKOS_LAMBDA(int i) { start(i) = g.collect_row(load<D>(x_build, i), i, nullptr) + 1; });
-  int total = 0;
-  Kokkos::parallel_scan(
-      "geosph::neighbour::row_offsets", Kokkos::RangePolicy<>(0, n + 1),
-      KOKKOS_LAMBDA(int i, int& running, bool final) {
-        const int c = i < n ? start(i) : 0;
-        if (final) start(i) = running;
-        running += c;
-      },
-      total);
-  if (int(grid.row_nbr.extent(0)) < total)
-    grid.row_nbr = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::row_nbr")),
-                           std::size_t(total) + std::size_t(total) / 4);
-  auto nbr = grid.row_nbr;
-  Kokkos::parallel_for(
-      "geosph::neighbour::row_fill", Kokkos::RangePolicy<>(0, n),
-      KOKKOS_LAMBDA(int i) { g.collect_row(load<D>(x_build, i), i, &nbr(start(i))); });
+  if (int(grid.row_count.extent(0)) < n) grid.row_count = IntView("geosph::row_count", n);
+  for (;;) {
+    const int stride = grid.row_stride;
+    if (stride > 0 && grid.row_nbr.extent(0) < std::size_t(n) * std::size_t(stride))
+      grid.row_nbr = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::row_nbr")),
+                             std::size_t(n) * std::size_t(stride) + std::size_t(n) * std::size_t(stride) / 8);
+    const CellGrid<D> g = grid;
+    auto count = grid.row_count;
+    auto nbr = grid.row_nbr;
+    int longest = 0;
+    if (stride > 0) {
+      Kokkos::parallel_reduce(
+          "geosph::neighbour::row_fill", Kokkos::RangePolicy<>(0, n),
+          KOKKOS_LAMBDA(int i, int& m) {
+            const int c = g.collect_row(load<D>(x_build, i), i, &nbr(std::size_t(i) * stride), stride - 1);
+            count(i) = c;
+            if (c > m) m = c;
+          },
+          Kokkos::Max<int>(longest));
+    } else {
+      // first build: count only, with a one-slot scratch row per thread's call
+      Kokkos::parallel_reduce(
+          "geosph::neighbour::row_count", Kokkos::RangePolicy<>(0, n),
+          KOKKOS_LAMBDA(int i, int& m) {
+            int scratch[1];
+            const int c = g.collect_row(load<D>(x_build, i), i, scratch, 0);
+            if (c > m) m = c;
+          },
+          Kokkos::Max<int>(longest));
+    }
+    if (stride > 0 && longest < stride) break;
+    grid.row_stride = longest + longest / 8 + 2;  // + 1 spare slot (collect_row)
+  }
   grid.xl = x_now;
   grid.rows = n;
 }
