@@ -6,6 +6,7 @@
 
 #include "bench_common.hpp"
 #include "boundary/adami_wall.hpp"
+#include "neighbour/reorder.hpp"
 #include "sph/fluid_rates.hpp"
 
 namespace geosph::bench {
@@ -40,6 +41,22 @@ void BM_VerletRows(benchmark::State& state) {
       "bench::row_entries", Kokkos::RangePolicy<>(0, P.n), KOKKOS_LAMBDA(int i, int& e) { e += count(i); }, entries);
   state.counters["row entries/particle"] = double(entries) / P.n;
   state.counters["row stride"] = sim->grid().row_stride;
+}
+
+// The periodic reorder: a cell list, the (kind, cell) sort and every field permuted (scratch kept
+// between calls, as a run keeps it).
+template <int D>
+void BM_Reorder(benchmark::State& state) {
+  auto sim = dam_break<D>(int(state.range(0)));
+  auto& P = sim->particle_views();
+  ReorderScratch<D> scratch;
+  for (auto _ : state) {
+    build_cell_list(sim->grid(), P.x, P.n);
+    reorder_by_cell(P, sim->grid(), scratch);
+    Kokkos::fence();
+  }
+  state.SetItemsProcessed(state.iterations() * P.n);
+  state.counters["particles"] = P.n;
 }
 
 template <int D>
@@ -86,6 +103,7 @@ void BM_FullStep(benchmark::State& state) {
 
 BENCHMARK_TEMPLATE(BM_NeighbourBuild, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_VerletRows, 2) GEOSPH_SIZES_2D;
+BENCHMARK_TEMPLATE(BM_Reorder, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_FluidRates, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_AdamiWalls, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_FullStep, 2) GEOSPH_SIZES_2D;

@@ -3,49 +3,65 @@
 #include <climits>
 
 namespace geosph {
-namespace detail {
+namespace {
 
+// The step's one pass over the state: largest squared speed and acceleration of soil and fluid,
+// and the first bad particle (walls included when they move). An array reduction of doubles
+// (max, max, min), which Kokkos 3.4 and 4.x both take; indices stay exact in a double.
 template <int D>
-Real max_squared_norm(const char* label, const VectorView<D>& w, const Kokkos::RangePolicy<>& range) {
-  Real best = 0;
-  Kokkos::parallel_reduce(
-      label, range,
-      KOKKOS_LAMBDA(int i, Real& m) {
-        Real s2 = 0;
-        for (int d = 0; d < D; ++d) s2 += w(i, d) * w(i, d);
-        if (s2 > m) m = s2;
-      },
-      Kokkos::Max<Real>(best));
-  return best;
-}
+struct StepScanPass {
+  using value_type = double[];
+  unsigned value_count = 3;
+  VectorView<D> x, v, a;
+  ScalarView rho;
+  CellGrid<D> g;
+  int first_moving;  // soil_begin: speeds are of soil and fluid only
 
-}  // namespace detail
+  KOKKOS_INLINE_FUNCTION void init(double* s) const {
+    s[0] = 0;
+    s[1] = 0;
+    s[2] = double(INT_MAX);
+  }
+  KOKKOS_INLINE_FUNCTION void join(double* s, const double* o) const {
+    s[0] = o[0] > s[0] ? o[0] : s[0];
+    s[1] = o[1] > s[1] ? o[1] : s[1];
+    s[2] = o[2] < s[2] ? o[2] : s[2];
+  }
+  KOKKOS_INLINE_FUNCTION void join(volatile double* s, const volatile double* o) const {
+    s[0] = o[0] > s[0] ? o[0] : s[0];
+    s[1] = o[1] > s[1] ? o[1] : s[1];
+    s[2] = o[2] < s[2] ? o[2] : s[2];
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(int i, double* s) const {
+    bool ok = math::isfinite(rho(i)) && rho(i) > Real(0);
+    Real v2 = 0, a2 = 0;
+    for (int d = 0; d < D; ++d) {
+      ok = ok && math::isfinite(x(i, d)) && math::isfinite(v(i, d)) && math::isfinite(a(i, d));
+      if (!g.periodic[d]) ok = ok && x(i, d) >= g.lo[d] && x(i, d) <= g.lo[d] + g.length[d];
+      v2 += v(i, d) * v(i, d);
+      a2 += a(i, d) * a(i, d);
+    }
+    if (i >= first_moving) {
+      if (double(v2) > s[0]) s[0] = double(v2);
+      if (double(a2) > s[1]) s[1] = double(a2);
+    }
+    if (!ok && double(i) < s[2]) s[2] = double(i);
+  }
+};
+
+}  // namespace
 
 template <int D>
 StepScan scan_particles(const Particles<D>& P, const CellGrid<D>& grid, bool moving_walls) {
   StepScan s;
   if (P.n <= P.soil_begin()) return s;
-  auto x = P.x, v = P.v, a = P.a;
-  auto rho = P.rho;  // used by the first-bad scan
-  const CellGrid<D> g = grid;
-  const Kokkos::RangePolicy<> range(P.soil_begin(), P.fluid_end());  // soil and fluid
-  const Real v2 = detail::max_squared_norm<D>("geosph::diagnostics::max_speed", P.v, range);
-  const Real a2 = detail::max_squared_norm<D>("geosph::diagnostics::max_acceleration", P.a, range);
-  int bad = INT_MAX;
-  Kokkos::parallel_reduce(
-      "geosph::diagnostics::first_bad", Kokkos::RangePolicy<>(moving_walls ? 0 : P.soil_begin(), P.fluid_end()),
-      KOKKOS_LAMBDA(int i, int& first) {
-        bool ok = math::isfinite(rho(i)) && rho(i) > Real(0);
-        for (int d = 0; d < D; ++d) {
-          ok = ok && math::isfinite(x(i, d)) && math::isfinite(v(i, d)) && math::isfinite(a(i, d));
-          if (!g.periodic[d]) ok = ok && x(i, d) >= g.lo[d] && x(i, d) <= g.lo[d] + g.length[d];
-        }
-        if (!ok && i < first) first = i;
-      },
-      Kokkos::Min<int>(bad));
-  s.v_max = math::sqrt(v2);
-  s.a_max = math::sqrt(a2);
-  s.bad = (bad == INT_MAX) ? -1 : bad;
+  double out[3];
+  const StepScanPass<D> pass{3, P.x, P.v, P.a, P.rho, grid, P.soil_begin()};
+  Kokkos::parallel_reduce("geosph::diagnostics::step_scan",
+                          Kokkos::RangePolicy<>(moving_walls ? 0 : P.soil_begin(), P.fluid_end()), pass, out);
+  s.v_max = math::sqrt(Real(out[0]));
+  s.a_max = math::sqrt(Real(out[1]));
+  s.bad = out[2] >= double(INT_MAX) ? -1 : int(out[2]);
   return s;
 }
 

@@ -1,5 +1,8 @@
 #include "neighbour/reorder.hpp"
 
+#include <string>
+#include <utility>
+
 namespace geosph {
 namespace detail {
 
@@ -25,6 +28,24 @@ struct Permute<V, 2> {
   }
 };
 
+// field[0, n) = field(order(k)), written into the spare view of the field's shape, which then
+// takes the field's place: the old field becomes the spare for the next field of that shape. One
+// spare per shape, allocated once (and again only when the capacity grows); a copy back instead
+// of the swap made the 40 k reorder slower than allocating (2.84 against 2.34 ms). Views keep the
+// label they were allocated with, so after a reorder a label may name another field's storage.
+template <class V>
+void permute_through(V& field, const IntView& order, int n, V& spare) {
+  if (spare.extent(0) != field.extent(0))
+    spare = V(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::reorder::spare")), field.layout());
+  Kokkos::parallel_for("geosph::neighbour::permute", Kokkos::RangePolicy<>(0, n), Permute<V>{spare, field, order});
+  std::swap(field, spare);
+}
+
+template <int D> IntView& scratch_for(ReorderScratch<D>& s, IntView&) { return s.ints; }
+template <int D> ScalarView& scratch_for(ReorderScratch<D>& s, ScalarView&) { return s.scalars; }
+template <int D> VectorView<D>& scratch_for(ReorderScratch<D>& s, VectorView<D>&) { return s.vectors; }
+template <int D> TensorView& scratch_for(ReorderScratch<D>& s, TensorView&) { return s.tensors; }
+
 template <class V>
 void permute(V& field, const IntView& order, int n) {
   V out(Kokkos::view_alloc(Kokkos::WithoutInitializing, field.label()), field.layout());
@@ -36,20 +57,33 @@ void permute(V& field, const IntView& order, int n) {
 }  // namespace detail
 
 template <int D>
-void reorder_by_cell(Particles<D>& P, CellGrid<D>& grid) {
-  const int n = P.n, nc = grid.ncells;
+void reorder_by_cell(Particles<D>& P, CellGrid<D>& grid, ReorderScratch<D>& scratch) {
+  const int n = P.n;
   if (n == 0) return;
-  IntView keys("geosph::reorder::keys", n), order("geosph::reorder::order", n);
-  // key = kind * ncells + cell: kinds stay in their ranges [wall | soil | fluid], cells inside them
-  constexpr int kinds = 3;
-  IntView offsets("geosph::reorder::offsets", kinds * nc + 1), counts("geosph::reorder::counts", kinds * nc);
+  if (int(scratch.order.extent(0)) < n)
+    scratch.order = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::reorder::order")), n);
+  // The cell list already orders the particles by cell (ascending index inside a cell); a stable
+  // partition of that order by kind gives the (kind, cell, index) order and keeps the
+  // [wall | soil | fluid] ranges. Three scans over the particles, where a counting sort on
+  // kind * ncells + cell scanned three bins per cell (2D dam break, 40 k, with the cell list: 2.84 -> 1.37 ms).
+  auto sorted = grid.sorted;
   auto kind = P.kind;
-  auto cell_of = grid.cell_of;
-  Kokkos::parallel_for(
-      "geosph::neighbour::reorder_keys", Kokkos::RangePolicy<>(0, n),
-      KOKKOS_LAMBDA(int i) { keys(i) = kind(i) * nc + cell_of(i); });
-  counting_sort(keys, n, kinds * nc, offsets, order, counts);
-  P.for_each_field([&](const char*, auto& view, FieldIo) { detail::permute(view, order, n); });
+  auto order = scratch.order;
+  const int base[3] = {0, P.n_wall, P.n_wall + P.n_soil};
+  for (int k = 0; k < 3; ++k) {
+    const int b = base[k];
+    Kokkos::parallel_scan(
+        "geosph::neighbour::reorder_partition", Kokkos::RangePolicy<>(0, n),
+        KOKKOS_LAMBDA(int s, int& running, bool final) {
+          const int i = sorted(s);
+          const bool mine = kind(i) == k;
+          if (final && mine) order(b + running) = i;
+          running += mine ? 1 : 0;
+        });
+  }
+  P.for_each_field([&](const char*, auto& view, FieldIo) {
+    detail::permute_through(view, order, n, detail::scratch_for<D>(scratch, view));
+  });
 }
 
 template <int D>
@@ -81,8 +115,8 @@ int remove_particles(Particles<D>& P, const IntView& flag) {
   return soil_removed;
 }
 
-template void reorder_by_cell<2>(Particles<2>&, CellGrid<2>&);
-template void reorder_by_cell<3>(Particles<3>&, CellGrid<3>&);
+template void reorder_by_cell<2>(Particles<2>&, CellGrid<2>&, ReorderScratch<2>&);
+template void reorder_by_cell<3>(Particles<3>&, CellGrid<3>&, ReorderScratch<3>&);
 template int remove_particles<2>(Particles<2>&, const IntView&);
 template int remove_particles<3>(Particles<3>&, const IntView&);
 

@@ -502,7 +502,7 @@ template <int D>
 void Simulation<D>::initialise() {
   move_walls(P_, walls_, motions_, time_, time_, true);  // the walls' velocity and acceleration at t = 0
   build_cell_list(grid_, P_.x, P_.n);
-  reorder_by_cell(P_, grid_);
+  reorder_by_cell(P_, grid_, reorder_scratch_);
   rows_stale_ = true;
   fill_pores();
   update_fluid_pressure(P_, fluids_);
@@ -514,7 +514,7 @@ template <int D>
 void Simulation<D>::advance(double dt) {
   if (case_.reorder_every > 0 && step_ > 0 && step_ % case_.reorder_every == 0) {
     build_cell_list(grid_, P_.x, P_.n);  // cells of the current state, so restarts reorder alike
-    reorder_by_cell(P_, grid_);
+    reorder_by_cell(P_, grid_, reorder_scratch_);
     rows_stale_ = true;
   }
   prm_.dt = Real(dt);
