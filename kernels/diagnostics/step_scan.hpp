@@ -1,6 +1,7 @@
-// Per-step reductions over the moving particles (soil and fluid): the speeds and accelerations the
-// time step needs, and the first particle (lowest index) that is non-finite or has left the domain
-// on a closed axis; with moving walls, walls are checked for that too.
+// The per-step reduction over the moving particles (soil and fluid), one pass: the speeds and
+// accelerations the time step needs, the first particle (lowest index) that is non-finite or has
+// left the domain on a closed axis (with moving walls, walls are checked for that too), and how
+// far a particle has moved since the Verlet rows were built (the next step's rebuild test).
 #pragma once
 #include "core/particles.hpp"
 #include "neighbour/cell_grid.hpp"
@@ -11,6 +12,7 @@ struct StepScan {
   Real v_max = 0;    // largest soil or fluid speed
   Real a_max = 0;    // largest soil or fluid acceleration magnitude
   int bad = -1;      // first bad particle, -1 if none
+  Real moved_max = 0;  // largest distance of a scanned particle from its position at the rows' build (x_list)
 };
 
 template <int D>

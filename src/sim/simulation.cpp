@@ -454,14 +454,24 @@ void Simulation<D>::update_neighbours() {
     build_cell_list(grid_, P_.x, P_.n);
     return;
   }
-  const Real half = Real(0.5 * skin_);
-  if (rows_stale_ || grid_.rows != P_.n || max_displacement2(grid_, P_.x, P_.x_list, P_.n) >= half * half) {
+  if (rows_stale_ || grid_.rows != P_.n || rows_outrun()) {
     Kokkos::deep_copy(P_.x_list, P_.x);
     build_verlet_rows(grid_, P_.x_list, P_.x, P_.n);
     rows_stale_ = false;
     ++row_builds_;
   }
   grid_.xl = P_.x;
+}
+
+// Whether a particle may have moved half the skin since the rows were built. Without moving walls
+// this comes from the last step scan (its largest displacement, at the end of the step), plus the
+// predictor's half step at the largest speed: no pass of its own. Moving walls follow their
+// prescription, not that half step: their case measures the displacement itself.
+template <int D>
+bool Simulation<D>::rows_outrun() const {
+  const Real half = Real(0.5 * skin_);
+  if (motions_.extent(0) > 0) return max_displacement2(grid_, P_.x, P_.x_list, P_.n) >= half * half;
+  return scan_.moved_max + Real(0.5) * prm_.dt * scan_.v_max >= half;
 }
 
 // The coupling passes' cell lists: every particle at the porosity support, and walls and soil

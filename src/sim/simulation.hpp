@@ -103,6 +103,7 @@ class Simulation {
   // grid_'s Verlet rows, rebuilt when stale or when a particle has moved half the skin since the
   // last build (the cell list every call when the skin is 0)
   void update_neighbours();
+  bool rows_outrun() const;  // a particle may have moved half the skin since the rows' build
   void check_state();  // scan soil and fluid; throw RunError on the first bad particle
   bool remove_escaped();  // remove the soil and fluid outside the domain; false if there were none
   void set_initial_stress(const HostParticles& hp);  // geostatic sigma of the soil (host, once)
