@@ -215,10 +215,14 @@ def main():
             for z in interfaces + [ys]:  # the surface, the interfaces and the floor (depth ys)
                 keep &= np.abs(zs - z) > 4 * h
             err = (sm - ref)[keep] / ref[keep]
-            worst = err[np.argmax(np.abs(err))]
-            print(f"{a.run}: section {sec} (x = {xs} m), {label} (t = {t:.2f} s): smoothed sigma'_v "
-                  f"within {100 * worst:+.1f} % (mean {100 * err.mean():+.1f} %) of the analytic line at "
-                  f"{keep.sum()} depths away from the surface, the interfaces and the floor")
+            if err.size == 0:  # a coarse spacing: every depth lies within 4 h of a boundary
+                print(f"{a.run}: section {sec} (x = {xs} m), {label} (t = {t:.2f} s): no depth lies "
+                      f"4 h = {4 * h:.2f} m away from the surface, the interfaces and the floor: nothing compared")
+            else:
+                worst = err[np.argmax(np.abs(err))]
+                print(f"{a.run}: section {sec} (x = {xs} m), {label} (t = {t:.2f} s): smoothed sigma'_v "
+                      f"within {100 * worst:+.1f} % (mean {100 * err.mean():+.1f} %) of the analytic line at "
+                      f"{keep.sum()} depths away from the surface, the interfaces and the floor")
             if label == "end":
                 print(f"{a.run}: largest soil displacement at t = {t:.2f} s: {1e3 * largest:.1f} mm")
             plots[(sec, label)] = (ys - y, sv, zs, sm, ref, t, interfaces)

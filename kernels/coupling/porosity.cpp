@@ -66,18 +66,19 @@ void compute_porosity(const Particles<D>& P, const CellGrid<D>& grid, const Cell
 }
 
 template <int D>
-void fill_pores_with_water(const Particles<D>& P) {
+void fill_pores_with_water(const Particles<D>& P, Real volume) {
   if (P.fluid_end() <= P.fluid_begin()) return;
   auto rho = P.rho, m = P.m, n = P.porosity;
   Kokkos::parallel_for(
       "geosph::coupling::fill_pores", Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()), KOKKOS_LAMBDA(int i) {
+        if (!(n(i) < Real(1))) return;
+        m(i) = n(i) * rho(i) * volume;
         rho(i) *= n(i);
-        m(i) *= n(i);
       });
 }
 
-template void fill_pores_with_water<2>(const Particles<2>&);
-template void fill_pores_with_water<3>(const Particles<3>&);
+template void fill_pores_with_water<2>(const Particles<2>&, Real);
+template void fill_pores_with_water<3>(const Particles<3>&, Real);
 template void compute_porosity<2>(const Particles<2>&, const CellGrid<2>&, const CellGrid<2>&, const SoilTable&, const FluidTable&,
                                   const WallTable&, const CouplingParams<2>&, bool);
 template void compute_porosity<3>(const Particles<3>&, const CellGrid<3>&, const CellGrid<3>&, const SoilTable&, const FluidTable&,

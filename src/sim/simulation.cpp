@@ -505,7 +505,7 @@ void Simulation<D>::fill_pores() {
   if (!coupled() || P_.fluid_end() <= P_.fluid_begin()) return;
   build_coupling_grids();
   compute_porosity(P_, grid_c_, grid_cs_, soils_, fluids_, walls_, cp_);
-  fill_pores_with_water(P_);
+  fill_pores_with_water(P_, Real(std::pow(case_.dp, D)));
 }
 
 template <int D>

@@ -12,14 +12,36 @@
 //   tilted 30 deg, past phi*, the same bed fails and the block moves more than 5 mm by 0.2 s.
 // Measured: a = g sin(theta) +0.1 %, bed 0.03 mm; level 0; dry 0.09 mm at 15 deg, 18 mm at 30 deg
 // (docs/validation/water_film.md). Four runs of ~1,100 particles, 0.2 s: about 12 s.
+// And the state the four models settle from (cases/water_film/saturated_layer_2d.toml): a level
+// layer of their saturated sand, water table at the surface, periodic along x, settled for 1.5 s
+// and released to 2 s. Row means away from the surface and the floor (4 h), depth z from the
+// soil's reference position (the water's current one):
+//   p = rho_w g z                                                   within 2 %;
+//   sigma'_v = gamma' z, gamma' = (1 - n)(rho_g - rho_w) g, in pairs of rows (the settled rows
+//   alternate by a few % about the line): in the lower half within 3 % (the submerged column's
+//   gate), and everywhere within
+//   one row's buoyancy (1 - n) rho_w g dp = 0.54 kPa: the load the kernel's truncation at the
+//   surface shifts (the top rows' water fill of the kernel, `wet`, is 0.7-0.9, so they lose
+//   about 0.2 kPa of buoyancy, and their porosity reads 0.50-0.65, so they hold about 0.24 kPa
+//   more water), which decays with depth.
+// Measured: 370 Pa (at 0.7 m), lower half 1.8 %, p 1.8 %. With h = 1.3 dp (lattice moment 0.974)
+// this layer carries 866 Pa and +5.3 % in the lower half; with the pore water's mass at the
+// reference density (its volume short of dp^2 by p / K), 540 Pa and +3.3 %; with both, as before
+// 2026-12-20, 1,374 Pa and +7.0 % (docs/validation/water_film.md).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <iterator>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "case/case.hpp"
+#include "core/particles.hpp"
+#include "io/snapshot.hpp"
 #include "sim/run.hpp"
 
 namespace geosph {
@@ -110,6 +132,60 @@ TEST(WaterFilm, BlockHoldsOnTheDryBedBelowTheFrictionAngle) {
   const Series steep = run_block({"geometry.theta=30", "geometry.film_layer.material=sand"}, "dry_steep");
   std::printf("block on the dry bed at 30 deg: moved %.2f mm by 0.2 s\n", 1e3 * steep.block.back());
   EXPECT_GT(steep.block.back(), 5e-3) << "the dry bed tilted past phi* must fail";
+}
+
+TEST(WaterFilm, SaturatedLayerCarriesItsBuoyantWeight) {
+  const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/water_film/saturated_layer_2d.toml", {});
+  RunOptions opt;
+  opt.out_dir = std::string(GEOSPH_TEST_OUTPUT) + "/water_film_saturated_layer";
+  opt.quiet = true;
+  const RunResult r = run_case(c, opt);
+  ASSERT_EQ(r.status, 0);
+  const SnapshotData s = read_snapshot(r.last_snapshot);
+  const double H = 3.2, g = 9.81, rho_w = 1000, n0 = 0.45, rho_g = 2650, dp = c.dp, h = c.h_over_dp * dp;
+  const double gamma_b = (1 - n0) * (rho_g - rho_w) * g;
+  std::map<long, std::array<double, 3>> soil, water;  // sum of sigma_yy or p, count, sum of depth
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const int kind = s.kind()[i];
+    if (kind != int(Kind::Soil) && kind != int(Kind::Fluid)) continue;
+    const double y = kind == int(Kind::Soil) ? s.reference()[3 * i + 1] : s.x()[3 * i + 1];
+    const double z = H - y;
+    if (z < 4 * h || y < 4 * h) continue;
+    auto& row = (kind == int(Kind::Soil) ? soil : water)[std::lround(std::floor(y / dp))];
+    row[0] += kind == int(Kind::Soil) ? -s.stress()[6 * i + 3] : s.p()[i];  // Tensor6: xx xy xz yy yz zz
+    row[1] += 1;
+    row[2] += z;
+  }
+  // sigma'_v over pairs of rows: the settled layer's rows alternate by a few % about the line
+  const double row_buoyancy = (1 - n0) * rho_w * g * dp;
+  double worst_abs = 0, worst_deep = 0, worst_p = 0;
+  int deep = 0;
+  for (auto it = soil.begin(); it != soil.end(); ++it) {
+    auto next = std::next(it);
+    if (next == soil.end()) break;
+    const double sv = (it->second[0] / it->second[1] + next->second[0] / next->second[1]) / 2;
+    const double z = (it->second[2] / it->second[1] + next->second[2] / next->second[1]) / 2;
+    worst_abs = std::max(worst_abs, std::fabs(sv - gamma_b * z));
+    if (z >= 0.5 * H) {
+      worst_deep = std::max(worst_deep, std::fabs(sv / (gamma_b * z) - 1));
+      ++deep;
+    }
+    if (std::getenv("GEOSPH_VERBOSE"))
+      std::printf("  depth %.2f: sigma'_v %+.2f %% (%+.0f Pa)\n", z, 100 * (sv / (gamma_b * z) - 1), sv - gamma_b * z);
+  }
+  for (const auto& kv : water) {
+    const double p = kv.second[0] / kv.second[1], z = kv.second[2] / kv.second[1];
+    worst_p = std::max(worst_p, std::fabs(p / (rho_w * g * z) - 1));
+  }
+  std::printf("saturated layer (dp = %.3g m, h = %.2f dp): %zu soil rows, sigma'_v worst %.0f Pa off gamma' z "
+              "(one row's buoyancy %.0f Pa), lower half worst %.2f %%; %zu water rows, p worst %.2f %%\n", dp,
+              c.h_over_dp, soil.size(), worst_abs, row_buoyancy, 100 * worst_deep, water.size(), 100 * worst_p);
+  EXPECT_GE(soil.size(), 15u);
+  EXPECT_GE(deep, 6);
+  EXPECT_GE(water.size(), 15u);
+  EXPECT_LT(worst_abs, row_buoyancy);
+  EXPECT_LT(worst_deep, 0.03);
+  EXPECT_LT(worst_p, 0.02);
 }
 
 }  // namespace
