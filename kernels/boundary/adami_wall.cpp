@@ -30,7 +30,7 @@ struct AdamiWall {
     // A wall whose Verlet row holds only walls has no fluid or soil in reach until the rows are
     // rebuilt: its sums stay zero, so its loop (the costly part) is skipped.
     bool reach = !(w < grid.rows);
-    for (int k = reach ? 0 : grid.row_begin(w), end = reach ? 0 : grid.row_end(w); k < end && !reach; ++k)
+    for (std::size_t k = reach ? 0 : grid.row_begin(w), end = reach ? 0 : grid.row_end(w); k < end && !reach; ++k)
       reach = P.kind(grid.row_nbr(k)) != int(Kind::Wall);
     if (reach) grid.for_each_neighbour(x_w, w, [&](int j, const Vec<D>& r_wj, Real r) GEOSPH_INLINE_LAMBDA {
       const int kind_j = P.kind(j);

@@ -17,6 +17,8 @@
 // and the visiting order is that of the build, so a run reproduces it from the build positions
 // (Particles::x_list, kept in snapshots). Cells are then (support + skin) / reach wide.
 #pragma once
+#include <cstddef>
+
 #include "core/compat.hpp"
 #include "core/particles.hpp"
 #include "core/vec.hpp"
@@ -52,8 +54,9 @@ struct CellGrid {
   IntView row_nbr;       // row i at [i row_stride, i row_stride + row_count(i)), in the build's cell-scan order
   VectorView<D> xl;      // current positions, for the rows' distance tests
 
-  KOKKOS_INLINE_FUNCTION int row_begin(int i) const { return i * row_stride; }
-  KOKKOS_INLINE_FUNCTION int row_end(int i) const { return i * row_stride + row_count(i); }
+  // 64-bit offsets: n x row_stride passes 2^31 at about 17 M particles in 3D
+  KOKKOS_INLINE_FUNCTION std::size_t row_begin(int i) const { return std::size_t(i) * std::size_t(row_stride); }
+  KOKKOS_INLINE_FUNCTION std::size_t row_end(int i) const { return row_begin(i) + std::size_t(row_count(i)); }
 
   KOKKOS_INLINE_FUNCTION int axis_cell(Real xa, int a) const {
     int c = int(math::floor((xa - lo[a]) * inv_cell[a]));
@@ -176,8 +179,8 @@ struct CellGrid {
   template <bool Coincident, class F>
   KOKKOS_FORCEINLINE_FUNCTION void for_each_in_row(const Vec<D>& xi, int self, F& f) const {
     Filter<F> filter(f);
-    const int end = row_end(self);
-    for (int s = row_begin(self); s < end; ++s) {
+    const std::size_t end = row_end(self);
+    for (std::size_t s = row_begin(self); s < end; ++s) {
       const int j = row_nbr(s);
       const Vec<D> rij = separation(xi, xl, j);
       const Real r2 = dot(rij, rij);
