@@ -10,7 +10,7 @@
 //   phi* = atan(3 alpha_phi) = 25.7 deg (phi = 30), the bed only shears elastically and holds:
 //   the block moves less than 1 % of the free slide (0.5 mm) and less than 0.1 mm over 0.1-0.2 s;
 //   tilted 30 deg, past phi*, the same bed fails and the block moves more than 5 mm by 0.2 s.
-// Measured: a = g sin(theta) +0.1 %, bed 0.03 mm; level 0; dry 0.09 mm at 15 deg, 18 mm at 30 deg
+// Measured: a = g sin(theta) +0.1 %, bed 0.03 mm; level 0; dry 0.09 mm at 15 deg, 20.1 mm at 30 deg
 // (docs/validation/water_film.md). Four runs of ~1,100 particles, 0.2 s: about 12 s.
 // And the state the four models settle from (cases/water_film/saturated_layer_2d.toml): a level
 // layer of their saturated sand, water table at the surface, periodic along x, settled for 1.5 s
