@@ -29,10 +29,9 @@ void compute_porosity(const Particles<D>& P, const CellGrid<D>& grid, const Cell
                       bool wet_only = false);
 
 // Fresh start: water placed in the soil fills its pores, rho~ = n rho_w(p) and m = rho~ volume, so
-// the volume a particle stands for, m / rho~, is the lattice's dp^D at every depth (m = n m0 with the
-// reference density's m0 left it short by p / K: 1.7 % at 3 m under c0 = 40 m/s, and the water's
-// pressure gradient as short, which the soil then carried); n from compute_porosity. Water away
-// from soil (n = 1) is unchanged.
+// the volume a particle stands for, m / rho~, is the lattice's dp^D at every depth (a mass from the
+// reference density leaves it, and the water's pressure gradient, short by p / K: the soil then
+// carries the difference); n from compute_porosity. Water away from soil (n = 1) is unchanged.
 template <int D>
 void fill_pores_with_water(const Particles<D>& P, Real volume);
 
