@@ -8,6 +8,7 @@ template <int D>
 struct Porosity {
   Particles<D> P;
   CellGrid<D> grid;
+  CellGrid<D> water_grid;  // every particle (the water's second scan); grid for the soil
   SoilTable soils;
   FluidTable fluids;
   WallTable walls;
@@ -18,11 +19,14 @@ struct Porosity {
     const Vec<D> x_i = load<D>(P.x, i);
     const bool soil_i = i < P.soil_end();
     if (wet_only && !soil_i) return;
-    Real solid = 0, water = 0, walls_in = 0;
+    const Real W0 = cp.porosity_kernel.W(Real(0));
+    Real solid = 0, soil_fill = 0, water = 0, walls_in = 0;
     if (soil_i) {  // the carrier itself
-      const Real W0 = cp.porosity_kernel.W(Real(0));
       const Real rg = soils(P.mat(i)).grain_density;
       solid = rg > Real(0) ? W0 * P.m(i) / rg : Real(0);
+      soil_fill = W0 * P.m(i) / P.rho(i);
+    } else {
+      water = W0 * P.m(i) / P.rho(i);
     }
     grid.template for_each_neighbour<true>(x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
       const int kind_j = P.kind(j);
@@ -35,16 +39,22 @@ struct Porosity {
       if (kind_j == int(Kind::Soil)) {
         const Real rg = soils(P.mat(j)).grain_density;  // 0: a film, no grains
         if (rg > Real(0)) solid += W * P.m(j) / rg;
+        soil_fill += W * P.m(j) / P.rho(j);
       } else if (soil_i) {
         water += W * P.m(j) / P.rho(j);
       }
     });
-    // the solid fraction of the part of the support outside walls (a wall is not pore space)
+    // the part of the support that is neither wall nor air: soil or water fill it
     const Real open = math::max(Real(1) - walls_in, Real(0.25));
-    const Real n = math::min(math::max(Real(1) - solid / open, cp.min_porosity), Real(1));
+    if (!soil_i && solid > Real(0) && soil_fill < open)  // near a soil surface: is it under water?
+      water_grid.template for_each_neighbour<true>(x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
+        if (P.kind(j) == int(Kind::Fluid)) water += cp.porosity_kernel.W(r) * P.m(j) / P.rho(j);
+      });
+    const Real filled = math::min(open, math::max(soil_fill, water));
+    const Real n = math::min(math::max(Real(1) - solid / filled, cp.min_porosity), Real(1));
     if (soil_i) {
       if (!wet_only) P.porosity(i) = n;
-      P.wet(i) = math::min(water / open, Real(1));
+      P.wet(i) = math::min(water / filled, Real(1));
     } else {
       P.porosity(i) = n;
       P.p(i) = tait_pressure(fluids(P.mat(i)), P.rho(i) / n);
@@ -58,11 +68,11 @@ void compute_porosity(const Particles<D>& P, const CellGrid<D>& grid, const Cell
                       const CouplingParams<D>& cp, bool wet_only) {
   if (P.soil_end() > P.soil_begin())
     Kokkos::parallel_for("geosph::coupling::porosity_soil", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
-                         Porosity<D>{P, grid, soils, fluids, walls, cp, wet_only});
+                         Porosity<D>{P, grid, grid, soils, fluids, walls, cp, wet_only});
   if (!wet_only && P.fluid_end() > P.fluid_begin())
     Kokkos::parallel_for("geosph::coupling::porosity_water",
                          Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()),
-                         Porosity<D>{P, solid_grid, soils, fluids, walls, cp, wet_only});
+                         Porosity<D>{P, solid_grid, grid, soils, fluids, walls, cp, wet_only});
 }
 
 template <int D>

@@ -1,19 +1,26 @@
 // Porosity pass of the soil-water mixture (seed 003 eq 3), over soil and water particles, a gather
 // over the coupling grid (support 2 h_n) with coincident particles included:
-//   n_i = clamp(1 - sum_a V_s,a W(x_i - x_a, h_n) / (1 - sum_w V_w W), n_min, 1),
-// V_s,a = m_a / rho_grain over carriers a (a carrier counts itself), V_w the geometric volume of
-// wall particles w: the solid fraction of the part of the support that is not wall, so a
-// saturated soil keeps its porosity down to a floor (without it n rose to 0.60 on the first row). Water then takes its pressure from the equation of state on its true
-// density rho~ / n (rho~ = n rho_w is what the continuity equation carries). At soil particles
-// it also gives `wet`, the water's fill of the same open support: sum_water V_j W / (1 - sum_w V_w W),
-// at most 1 (1 under water, beside a wall too; 0 dry). It depends on where the water is, not on
-// the soil's own arrangement: a fill measured against the carriers' kernel sum (clamped at 1) made
-// the buoyancy of a carrier in a locally dense patch smaller, which sank it further, and a
-// submerged column went unstable (README, saturated soil).
+//   n_i = clamp(1 - sum_a V_s,a W(x_i - x_a, h_n) / F_i, n_min, 1),
+// V_s,a = m_a / rho_grain over carriers a (a carrier counts itself): the solid fraction of the
+// filled part of the support, F_i = min(open, max(sum_soil m/rho W, sum_water m/rho W)), with
+// open = 1 - sum_w V_w W outside the walls (V_w their geometric volume; a wall is not pore space).
+// Inside soil, or where water covers it, F = open (a saturated soil keeps its porosity down to a
+// wall: without it n rose to 0.60 on the first row). Where both soil and water end at air (a
+// water table at the ground surface) F is what they fill, so the top rows keep their porosity
+// (it read 0.63 and 0.51 there, and the pore water filling them was that much heavier) and their
+// water fill; F >= the particle's own W(0) V, so n stays continuous as soil comes into reach.
+// Water then takes its pressure from the equation of state on its true density rho~ / n
+// (rho~ = n rho_w is what the continuity equation carries). At soil particles it also gives `wet`,
+// the water's fill of the same part: sum_water V_j W / F, at most 1 (1 under water, beside a wall
+// and at a saturated surface too; 0 dry). Inside soil it depends on where the water is, not on the
+// soil's own arrangement: a fill measured against the carriers' kernel sum alone (clamped at 1)
+// made the buoyancy of a carrier in a locally dense patch smaller, which sank it further, and a
+// submerged column went unstable (README, saturated soil); F = open there keeps it as it was.
 // wet_only: only the soil's `wet` (a restart's wall extrapolation: porosity and pressure are state).
 // The soil gathers over `grid` (every particle); the water over `solid_grid`, the same cells
-// holding walls and soil only (storage order puts them first), since its sum needs nothing else:
-// water far from the soil then scans empty cells, and the sums are the same, in the same order.
+// holding walls and soil only (storage order puts them first), and only where soil is in reach
+// but does not fill the open support (near a soil surface) scans `grid` again for the water's own
+// sum: water far from the soil then scans empty cells once, and the sums keep a fixed order.
 #pragma once
 #include "core/materials.hpp"
 #include "core/particles.hpp"
