@@ -19,15 +19,15 @@
 //   p = rho_w g z                                                   within 2 %;
 //   sigma'_v = gamma' z, gamma' = (1 - n)(rho_g - rho_w) g, in pairs of rows (the settled rows
 //   alternate by a few % about the line): in the lower half within 3 % (the submerged column's
-//   gate), and everywhere within
-//   one row's buoyancy (1 - n) rho_w g dp = 0.54 kPa: the load the kernel's truncation at the
-//   surface shifts (the top rows' water fill of the kernel, `wet`, is 0.7-0.9, so they lose
-//   about 0.2 kPa of buoyancy, and their porosity reads 0.50-0.65, so they hold about 0.24 kPa
-//   more water), which decays with depth.
-// Measured: 370 Pa (at 0.7 m), lower half 1.8 %, p 1.8 %. With h = 1.3 dp (lattice moment 0.974)
-// this layer carries 866 Pa and +5.3 % in the lower half; with the pore water's mass at the
-// reference density (its volume short of dp^2 by p / K), 540 Pa and +3.3 %; with both, as before
-// 2026-12-20, 1,374 Pa and +7.0 % (docs/validation/water_film.md).
+//   gate), and everywhere within one row's buoyancy (1 - n) rho_w g dp = 0.54 kPa, a bound on
+//   what the kernel's truncation at the surface may shift;
+//   the porosity of every row, the surface's too, n0 within 0.01 (the layer is uniform).
+// Measured: 212 Pa (at 2.4 m), lower half 0.99 %, p 1.7 %, porosity within 0.0006 of n0. With
+// the porosity and `wet` against the whole open support (the top rows then read n 0.63 / 0.51,
+// wet 0.7-0.9: 0.24 kPa more water, 0.2 kPa less buoyancy), 370 Pa and 1.8 %; with h = 1.3 dp
+// too (lattice moment 0.974), 866 Pa and +5.3 % in the lower half; with the pore water's mass at
+// the reference density as well (its volume short of dp^2 by p / K), as before 2026-12-20,
+// 1,374 Pa and +7.0 % (docs/validation/water_film.md).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -134,37 +134,75 @@ TEST(WaterFilm, BlockHoldsOnTheDryBedBelowTheFrictionAngle) {
   EXPECT_GT(steep.block.back(), 5e-3) << "the dry bed tilted past phi* must fail";
 }
 
-TEST(WaterFilm, SaturatedLayerCarriesItsBuoyantWeight) {
-  const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/water_film/saturated_layer_2d.toml", {});
-  RunOptions opt;
-  opt.out_dir = std::string(GEOSPH_TEST_OUTPUT) + "/water_film_saturated_layer";
-  opt.quiet = true;
-  const RunResult r = run_case(c, opt);
-  ASSERT_EQ(r.status, 0);
-  const SnapshotData s = read_snapshot(r.last_snapshot);
-  const double H = 3.2, g = 9.81, rho_w = 1000, n0 = 0.45, rho_g = 2650, dp = c.dp, h = c.h_over_dp * dp;
-  const double gamma_b = (1 - n0) * (rho_g - rho_w) * g;
-  std::map<long, std::array<double, 3>> soil, water;  // sum of sigma_yy or p, count, sum of depth
+// Row means of the settled saturated layer away from the surface and the floor (4 h): soil rows by
+// reference position, water rows by position, z the depth below the layer's top H.
+struct LayerRow {
+  double n = 0, z = 0, syy = 0, sxy = 0, p = 0, vx = 0;  // sums
+  double mean(double LayerRow::*f) const { return this->*f / n; }
+};
+struct LayerRows {
+  std::map<long, LayerRow> soil, water;
+  std::map<long, std::array<double, 2>> porosity;  // every soil row, the surface's too: sum, count
+};
+
+LayerRows layer_rows(const SnapshotData& s, double H, double dp, double h) {
+  LayerRows L;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const int kind = s.kind()[i];
     if (kind != int(Kind::Soil) && kind != int(Kind::Fluid)) continue;
-    const double y = kind == int(Kind::Soil) ? s.reference()[3 * i + 1] : s.x()[3 * i + 1];
+    const bool soil = kind == int(Kind::Soil);
+    const double y = soil ? s.reference()[3 * i + 1] : s.x()[3 * i + 1];
     const double z = H - y;
+    const long key = std::lround(std::floor(y / dp));
+    if (soil) {
+      L.porosity[key][0] += s.porosity()[i];
+      L.porosity[key][1] += 1;
+    }
     if (z < 4 * h || y < 4 * h) continue;
-    auto& row = (kind == int(Kind::Soil) ? soil : water)[std::lround(std::floor(y / dp))];
-    row[0] += kind == int(Kind::Soil) ? -s.stress()[6 * i + 3] : s.p()[i];  // Tensor6: xx xy xz yy yz zz
-    row[1] += 1;
-    row[2] += z;
+    LayerRow& row = (soil ? L.soil : L.water)[key];
+    row.n += 1;
+    row.z += z;
+    row.vx += s.v()[3 * i];
+    if (soil) {
+      row.syy -= s.stress()[6 * i + 3];  // Tensor6: xx xy xz yy yz zz
+      row.sxy += s.stress()[6 * i + 1];
+    } else {
+      row.p += s.p()[i];
+    }
   }
-  // sigma'_v over pairs of rows: the settled layer's rows alternate by a few % about the line
+  return L;
+}
+
+// Mean of a soil field over a row and the next (the settled rows alternate by a few % about the line).
+double pair_mean(std::map<long, LayerRow>::const_iterator it, double LayerRow::*f) {
+  return (it->second.mean(f) + std::next(it)->second.mean(f)) / 2;
+}
+
+SnapshotData run_layer(const std::vector<std::string>& sets, const std::string& tag, Case* c_out) {
+  const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/water_film/saturated_layer_2d.toml", sets);
+  RunOptions opt;
+  opt.out_dir = std::string(GEOSPH_TEST_OUTPUT) + "/water_film_" + tag;
+  opt.quiet = true;
+  const RunResult r = run_case(c, opt);
+  EXPECT_EQ(r.status, 0);
+  *c_out = c;
+  return read_snapshot(r.last_snapshot);
+}
+
+constexpr double kLayerH = 3.2, kG = 9.81, kRhoW = 1000, kN0 = 0.45, kRhoG = 2650;
+
+TEST(WaterFilm, SaturatedLayerCarriesItsBuoyantWeight) {
+  Case c;
+  const SnapshotData s = run_layer({}, "saturated_layer", &c);
+  ASSERT_TRUE(s.has_porosity());
+  const double H = kLayerH, g = kG, rho_w = kRhoW, n0 = kN0, dp = c.dp, h = c.h_over_dp * dp;
+  const double gamma_b = (1 - n0) * (kRhoG - rho_w) * g;
+  const LayerRows L = layer_rows(s, H, dp, h);
   const double row_buoyancy = (1 - n0) * rho_w * g * dp;
   double worst_abs = 0, worst_deep = 0, worst_p = 0;
   int deep = 0;
-  for (auto it = soil.begin(); it != soil.end(); ++it) {
-    auto next = std::next(it);
-    if (next == soil.end()) break;
-    const double sv = (it->second[0] / it->second[1] + next->second[0] / next->second[1]) / 2;
-    const double z = (it->second[2] / it->second[1] + next->second[2] / next->second[1]) / 2;
+  for (auto it = L.soil.begin(); it != L.soil.end() && std::next(it) != L.soil.end(); ++it) {
+    const double sv = pair_mean(it, &LayerRow::syy), z = pair_mean(it, &LayerRow::z);
     worst_abs = std::max(worst_abs, std::fabs(sv - gamma_b * z));
     if (z >= 0.5 * H) {
       worst_deep = std::max(worst_deep, std::fabs(sv / (gamma_b * z) - 1));
@@ -173,19 +211,76 @@ TEST(WaterFilm, SaturatedLayerCarriesItsBuoyantWeight) {
     if (std::getenv("GEOSPH_VERBOSE"))
       std::printf("  depth %.2f: sigma'_v %+.2f %% (%+.0f Pa)\n", z, 100 * (sv / (gamma_b * z) - 1), sv - gamma_b * z);
   }
-  for (const auto& kv : water) {
-    const double p = kv.second[0] / kv.second[1], z = kv.second[2] / kv.second[1];
-    worst_p = std::max(worst_p, std::fabs(p / (rho_w * g * z) - 1));
-  }
+  // the layer is uniform: its porosity is n0 up to the surface (a kernel sum truncated there by
+  // the air above read 0.63 on the top row, and the pore water filling it was that much heavier)
+  double worst_n = 0;
+  for (const auto& kv : L.porosity) worst_n = std::max(worst_n, std::fabs(kv.second[0] / kv.second[1] - n0));
+  for (const auto& kv : L.water)
+    worst_p = std::max(worst_p, std::fabs(kv.second.mean(&LayerRow::p) / (rho_w * g * kv.second.mean(&LayerRow::z)) - 1));
   std::printf("saturated layer (dp = %.3g m, h = %.2f dp): %zu soil rows, sigma'_v worst %.0f Pa off gamma' z "
-              "(one row's buoyancy %.0f Pa), lower half worst %.2f %%; %zu water rows, p worst %.2f %%\n", dp,
-              c.h_over_dp, soil.size(), worst_abs, row_buoyancy, 100 * worst_deep, water.size(), 100 * worst_p);
-  EXPECT_GE(soil.size(), 15u);
+              "(one row's buoyancy %.0f Pa), lower half worst %.2f %%; %zu water rows, p worst %.2f %%; porosity of "
+              "every row within %.4f of n0\n", dp, c.h_over_dp, L.soil.size(), worst_abs, row_buoyancy, 100 * worst_deep,
+              L.water.size(), 100 * worst_p, worst_n);
+  EXPECT_GE(L.soil.size(), 15u);
   EXPECT_GE(deep, 6);
-  EXPECT_GE(water.size(), 15u);
+  EXPECT_GE(L.water.size(), 15u);
   EXPECT_LT(worst_abs, row_buoyancy);
   EXPECT_LT(worst_deep, 0.03);
   EXPECT_LT(worst_p, 0.02);
+  EXPECT_GE(L.porosity.size(), 30u);
+  EXPECT_LT(worst_n, 0.01);
+}
+
+// The same layer as an infinite slope with the water table at its surface: gravity tilted by
+// beta = atan(0.1) (Model 01's 10 %), so the water seeps parallel to the surface. Analytic
+// (Terzaghi's infinite slope with parallel seepage), z the depth normal to the surface:
+//   u = gamma_w z cos(beta)                                         within 2 %;
+//   sigma'_n = gamma' z cos(beta)                                   within 3 % (row pairs);
+//   tau' = gamma_sat z sin(beta): the skeleton carries the water's downslope weight too, through
+//     the drag (without it, gamma' z sin(beta), 48 % of that)       within 5 % (row pairs);
+//   the water's slip through the soil (u_w - v_s) = K sin(beta) / n  within 15 % (row mean).
+// The sand takes c = 50 kPa so that it stays elastic: the at-rest state is the one checked here
+// (cohesionless, with K0 = nu / (1 - nu) outside its cone, every particle yields, and 2.5-5 % of
+// sigma' moves to the water in 2 s: docs/validation/water_film.md).
+// Measured: u within 1.1 %, sigma'_n 0.6 %, tau' -2.6 %, slip -1 % (the rows scatter 15 % about it).
+TEST(WaterFilm, TiltedSaturatedLayerCarriesTheSeepageForce) {
+  const double beta = std::atan(0.1), g = kG;
+  const std::string gravity = "gravity=[" + std::to_string(-g * std::sin(beta)) + ", " +
+                              std::to_string(-g * std::cos(beta)) + "]";
+  Case c;
+  const SnapshotData s = run_layer({gravity, "materials.sand.c=50000.0"}, "tilted_layer", &c);
+  const double H = kLayerH, rho_w = kRhoW, n0 = kN0, dp = c.dp, h = c.h_over_dp * dp;
+  const double gamma_b = (1 - n0) * (kRhoG - rho_w) * g, gamma_sat = gamma_b + rho_w * g;
+  const double k = 8.0e-11, mu = 1.0e-3;  // the case's Kozeny-Carman permeability (header)
+  const double slip_darcy = k * rho_w * g / mu * std::sin(beta) / n0;
+  const LayerRows L = layer_rows(s, H, dp, h);
+  double worst_n = 0, worst_t = 0, worst_p = 0, slip = 0;
+  for (auto it = L.soil.begin(); it != L.soil.end() && std::next(it) != L.soil.end(); ++it) {
+    const double z = pair_mean(it, &LayerRow::z);
+    worst_n = std::max(worst_n, std::fabs(pair_mean(it, &LayerRow::syy) / (gamma_b * z * std::cos(beta)) - 1));
+    // downslope is -x: sigma_xy = -integral of rho g_x over the layer above = -tau'
+    worst_t = std::max(worst_t, std::fabs(-pair_mean(it, &LayerRow::sxy) / (gamma_sat * z * std::sin(beta)) - 1));
+  }
+  int rows = 0;
+  for (const auto& kv : L.water) {
+    worst_p = std::max(worst_p, std::fabs(kv.second.mean(&LayerRow::p) /
+                                          (rho_w * g * kv.second.mean(&LayerRow::z) * std::cos(beta)) - 1));
+    const auto soil = L.soil.find(kv.first);
+    if (soil == L.soil.end()) continue;
+    slip += soil->second.mean(&LayerRow::vx) - kv.second.mean(&LayerRow::vx);  // downslope positive
+    ++rows;
+  }
+  slip /= std::max(rows, 1);
+  std::printf("tilted saturated layer (beta = %.2f deg): %zu soil rows, sigma'_n worst %.2f %%, tau' worst %.2f %% "
+              "of gamma_sat z sin(beta); %zu water rows, u worst %.2f %%; slip %.3g m/s (K sin(beta) / n %.3g, %+.1f %%)\n",
+              beta * 180 / pi, L.soil.size(), 100 * worst_n, 100 * worst_t, L.water.size(), 100 * worst_p, slip,
+              slip_darcy, 100 * (slip / slip_darcy - 1));
+  EXPECT_GE(L.soil.size(), 15u);
+  EXPECT_GE(rows, 15);
+  EXPECT_LT(worst_p, 0.02);
+  EXPECT_LT(worst_n, 0.03);
+  EXPECT_LT(worst_t, 0.05);
+  EXPECT_NEAR(slip / slip_darcy, 1.0, 0.15);
 }
 
 }  // namespace
