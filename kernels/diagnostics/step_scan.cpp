@@ -24,18 +24,16 @@ struct StepScanPass {
     s[2] = double(INT_MAX);
     s[3] = 0;
   }
-  KOKKOS_INLINE_FUNCTION void join(double* s, const double* o) const {
+  // Kokkos 3.4 joins through volatile pointers, 4.x through plain ones: one merge for both
+  template <class T>
+  KOKKOS_INLINE_FUNCTION static void merge(T* s, const T* o) {
     s[0] = o[0] > s[0] ? o[0] : s[0];
     s[1] = o[1] > s[1] ? o[1] : s[1];
     s[2] = o[2] < s[2] ? o[2] : s[2];
     s[3] = o[3] > s[3] ? o[3] : s[3];
   }
-  KOKKOS_INLINE_FUNCTION void join(volatile double* s, const volatile double* o) const {
-    s[0] = o[0] > s[0] ? o[0] : s[0];
-    s[1] = o[1] > s[1] ? o[1] : s[1];
-    s[2] = o[2] < s[2] ? o[2] : s[2];
-    s[3] = o[3] > s[3] ? o[3] : s[3];
-  }
+  KOKKOS_INLINE_FUNCTION void join(double* s, const double* o) const { merge(s, o); }
+  KOKKOS_INLINE_FUNCTION void join(volatile double* s, const volatile double* o) const { merge(s, o); }
   KOKKOS_INLINE_FUNCTION void operator()(int i, double* s) const {
     bool ok = math::isfinite(rho(i)) && rho(i) > Real(0);
     Real v2 = 0, a2 = 0;
