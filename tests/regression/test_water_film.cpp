@@ -53,13 +53,21 @@ struct Series {
   std::vector<double> t, block, bed;
 };
 
-Series run_block(const std::vector<std::string>& sets, const std::string& tag) {
-  const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/water_film/block_on_film_2d.toml", sets);
+// Runs cases/water_film/NAME with the overrides, output under the tests' folder; the loaded case in c.
+RunResult run_water_film_case(const std::string& name, const std::vector<std::string>& sets, const std::string& tag,
+                              Case& c) {
+  c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/water_film/" + name, sets);
   RunOptions opt;
   opt.out_dir = std::string(GEOSPH_TEST_OUTPUT) + "/water_film_" + tag;
   opt.quiet = true;
   const RunResult r = run_case(c, opt);
   EXPECT_EQ(r.status, 0);
+  return r;
+}
+
+Series run_block(const std::vector<std::string>& sets, const std::string& tag) {
+  Case c;
+  const RunResult r = run_water_film_case("block_on_film_2d.toml", sets, tag, c);
   int kb = -1, ks = -1;
   for (std::size_t k = 0; k < r.probe_names.size(); ++k) {
     if (r.probe_names[k] == "block_u") kb = int(k);
@@ -178,15 +186,8 @@ double pair_mean(std::map<long, LayerRow>::const_iterator it, double LayerRow::*
   return (it->second.mean(f) + std::next(it)->second.mean(f)) / 2;
 }
 
-SnapshotData run_layer(const std::vector<std::string>& sets, const std::string& tag, Case* c_out) {
-  const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/water_film/saturated_layer_2d.toml", sets);
-  RunOptions opt;
-  opt.out_dir = std::string(GEOSPH_TEST_OUTPUT) + "/water_film_" + tag;
-  opt.quiet = true;
-  const RunResult r = run_case(c, opt);
-  EXPECT_EQ(r.status, 0);
-  *c_out = c;
-  return read_snapshot(r.last_snapshot);
+SnapshotData run_layer(const std::vector<std::string>& sets, const std::string& tag, Case* c) {
+  return read_snapshot(run_water_film_case("saturated_layer_2d.toml", sets, tag, *c).last_snapshot);
 }
 
 constexpr double kLayerH = 3.2, kG = 9.81, kRhoW = 1000, kN0 = 0.45, kRhoG = 2650;
