@@ -241,7 +241,7 @@ TEST(WaterFilm, SaturatedLayerCarriesItsBuoyantWeight) {
 //     the drag (without it, gamma' z sin(beta), 48 % of that)       within 5 % (row pairs);
 //   the water's slip through the soil (u_w - v_s) = K sin(beta) / n  within 15 % (row mean).
 // The sand takes c = 50 kPa so that it stays elastic: the at-rest state is the one checked here
-// (cohesionless, with K0 = nu / (1 - nu) outside its cone, every particle yields, and 2.5-5 % of
+// (cohesionless, with K0 = nu / (1 - nu) outside its cone, every particle yields, and 4-5 % of
 // sigma' moves to the water in 2 s: docs/validation/water_film.md).
 // Measured: u within 1.1 %, sigma'_n 0.6 %, tau' -2.6 %, slip -1 % (the rows scatter 15 % about it).
 TEST(WaterFilm, TiltedSaturatedLayerCarriesTheSeepageForce) {
