@@ -5,10 +5,10 @@
 // filled part of the support, F_i = min(open, max(sum_soil m/rho W, sum_water m/rho W)), with
 // open = 1 - sum_w V_w W outside the walls (V_w their geometric volume; a wall is not pore space).
 // Inside soil, or where water covers it, F = open (a saturated soil keeps its porosity down to a
-// wall: without it n rose to 0.60 on the first row). Where both soil and water end at air (a
+// wall). Where both soil and water end at air (a
 // water table at the ground surface) F is what they fill, so the top rows keep their porosity
-// (it read 0.63 and 0.51 there, and the pore water filling them was that much heavier) and their
-// water fill; F >= the particle's own W(0) V, so n stays continuous as soil comes into reach.
+// and their water fill (against `open` they read too porous and took too much pore water at the
+// start); F >= the particle's own W(0) V, so n stays continuous as soil comes into reach.
 // Water then takes its pressure from the equation of state on its true density rho~ / n
 // (rho~ = n rho_w is what the continuity equation carries). At soil particles it also gives `wet`,
 // the water's fill of the same part: sum_water V_j W / F, at most 1 (1 under water, beside a wall

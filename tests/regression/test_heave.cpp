@@ -153,12 +153,8 @@ TEST(Heave, DarcyBeforeHeaveAndLiftAtTheCriticalGradient) {
   EXPECT_LT(still, 0.02 * c.dp) << "the layer moved below the critical gradient";
   EXPECT_NEAR(i_lift, i_c, 0.05 * i_c) << "the gradient at which the layer lifts";
   EXPECT_NEAR(sv_run / sv_th, 1.0, 0.03) << "sigma'_v under upward seepage";
-  // The issue's 3 % is not met: +2.94 / +2.97 / +3.03 % for three summation orders of the same
-  // sums (cell scan before and after issue 15, Verlet rows), +3.51 % since the pore water's mass
-  // makes its volume dp^D at its hydrostatic density (issue 16: the same change moved the lift
-  // gradient from -1.27 to -0.83 % and sigma'_v from -0.44 to -1.02 %), +3.22 % since the porosity
-  // counts the filled part of the support at the layer's surface (i -0.78 %, sigma'_v -1.37 %);
-  // 4 % still catches a Darcy law off by 1 %.
+  // The issue's 3 % is not met (its history: docs/validation/saturated_soil.md); 4 % still
+  // catches a Darcy law off by 1 %.
   EXPECT_NEAR(K_head / K, 1.0, 0.04) << "Darcy's q = K i from the head loss across the layer (measured +3.22 %)";
 }
 

@@ -22,12 +22,9 @@
 //   gate), and everywhere within one row's buoyancy (1 - n) rho_w g dp = 0.54 kPa, a bound on
 //   what the kernel's truncation at the surface may shift;
 //   the porosity of every row, the surface's too, n0 within 0.01 (the layer is uniform).
-// Measured: 212 Pa (at 2.4 m), lower half 0.99 %, p 1.7 %, porosity within 0.0006 of n0. With
-// the porosity and `wet` against the whole open support (the top rows then read n 0.63 / 0.51,
-// wet 0.7-0.9: 0.24 kPa more water, 0.2 kPa less buoyancy), 370 Pa and 1.8 %; with h = 1.3 dp
-// too (lattice moment 0.974), 866 Pa and +5.3 % in the lower half; with the pore water's mass at
-// the reference density as well (its volume short of dp^2 by p / K), as before 2026-12-20,
-// 1,374 Pa and +7.0 % (docs/validation/water_film.md).
+// Measured: 212 Pa (at 2.4 m), lower half 0.99 %, p 1.7 %, porosity within 0.0006 of n0. It fails
+// h = 1.3 dp (lattice moment 0.974), the pore water's mass at the reference density, and the
+// porosity counted against the whole open support (docs/validation/water_film.md has the figures).
 #include <gtest/gtest.h>
 
 #include <array>
