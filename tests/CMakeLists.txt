@@ -24,7 +24,7 @@ endfunction()
 
 geosph_gtest(unit_neighbour unit/test_neighbour.cpp)
 geosph_gtest(unit_kernels unit/test_kernels.cpp unit/test_particles.cpp unit/test_gauge.cpp)
-geosph_gtest(unit_case unit/test_case.cpp unit/test_convergence.cpp)
+geosph_gtest(unit_case unit/test_case.cpp unit/test_convergence.cpp unit/test_fill.cpp)
 geosph_gtest(unit_coupling unit/test_coupling.cpp)
 geosph_gtest(unit_dem_contact unit/test_dem_contact.cpp)
 # tens of thousands of steps of one grain: unit, not quick (the sanitizer preset took 7 min on it)

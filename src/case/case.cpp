@@ -242,6 +242,20 @@ int material_index(Section& s, const Case& c, const std::string& kind) {
   return k;
 }
 
+// A sloping ground surface on the plain lattice is a staircase (one row per dp / slope), and the
+// settled stress under each step carries a pattern that sections read (docs/validation/water_film.md).
+void read_lattice(Section& root, Case& c) {
+  if (!root.has("lattice")) return;
+  Section l = root.table("lattice");
+  if (c.dimension != 2) l.fail("surface", "a lattice that follows a surface is 2D only");
+  c.lattice_surface = l.points("surface");
+  if (c.lattice_surface.size() < 2) l.fail("surface", "needs at least 2 points");
+  for (std::size_t k = 1; k < c.lattice_surface.size(); ++k)
+    if (!(c.lattice_surface[k][0] > c.lattice_surface[k - 1][0]))
+      l.fail("surface", "the points' x must increase");
+  l.finish();
+}
+
 void read_geometry(Section& root, Case& c) {
   Section g = root.table("geometry");
   for (const auto& name : g.scalar_names()) g.number(name);  // echo the named sizes
@@ -622,6 +636,7 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
     d.finish();
   }
   read_materials(root, c);
+  read_lattice(root, c);
   read_geometry(root, c);
   read_dem(root, c);
   read_motions(root, c);

@@ -167,6 +167,9 @@ struct Case {
   std::vector<SoilSpec> soils;
   std::vector<WallSpec> walls;
   std::vector<RegionSpec> regions;
+  // [lattice] surface (2D): a polyline y(x), constant beyond its ends; every region's lattice
+  // columns shift vertically so this line lies dp/2 above a row (empty: the plain lattice)
+  std::vector<std::array<double, 2>> lattice_surface;
   std::vector<ProbeSpec> probes;
   std::vector<MotionSpec> motions;
   CouplingSpec coupling;

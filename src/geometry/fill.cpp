@@ -22,6 +22,26 @@ void lattice(const std::vector<double>& lo, const std::vector<double>& hi, doubl
       }
 }
 
+// [lattice] surface: the polyline's height at x, constant beyond its ends.
+double surface_height(const std::vector<std::array<double, 2>>& s, double x) {
+  if (x <= s.front()[0]) return s.front()[1];
+  for (std::size_t k = 1; k < s.size(); ++k)
+    if (x <= s[k][0]) return s[k - 1][1] + (s[k][1] - s[k - 1][1]) * (x - s[k - 1][0]) / (s[k][0] - s[k - 1][0]);
+  return s.back()[1];
+}
+
+// The vertical shift, within (-dp/2, dp/2], that puts a row of the lattice anchored at `base`
+// (rows at base + (j + 1/2) dp) at dp/2 below the surface in the column at x. 0 without a surface.
+// Regions test a shifted point at half its shift: a boundary on the plain lattice's cell faces
+// (the floor) and one that follows the surface (the top, layers parallel to it) then both lie
+// at least dp/4 from the tested point, so rounding decides no particle.
+double column_shift(const Case& c, double base, double x) {
+  if (c.lattice_surface.empty()) return 0.0;
+  const double target = surface_height(c.lattice_surface, x) - 0.5 * c.dp;
+  const double u = (target - base) / c.dp - 0.5;
+  return (u - std::ceil(u - 0.5 - 1e-6)) * c.dp;  // a half-row tie goes up in every region alike
+}
+
 bool inside_polygon(const std::vector<std::array<double, 2>>& poly, double x, double y) {
   bool in = false;  // even-odd rule
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
@@ -44,8 +64,17 @@ void fill_region(const Case& c, const RegionSpec& r, int index, int layers_defau
     out.material.push_back(r.material);
     out.region.push_back(index);
   };
-  if (r.type == "box") {
+  if (r.type == "box" && c.lattice_surface.empty()) {
     lattice(r.min, r.max, dp, dim, add);
+  } else if (r.type == "box") {  // 2D, columns shifted: a row more on either side, kept inside the box
+    std::vector<double> lo = r.min, hi = r.max;
+    lo[1] -= dp;
+    hi[1] += dp;
+    lattice(lo, hi, dp, 2, [&](std::array<double, 3> p) {
+      const double shift = column_shift(c, lo[1], p[0]), tested = p[1] + 0.5 * shift;
+      p[1] += shift;
+      if (tested >= r.min[1] && tested < r.max[1]) add(p);
+    });
   } else if (r.type == "polygon") {
     std::vector<double> lo{r.points[0][0], r.points[0][1]}, hi = lo;
     for (const auto& p : r.points)
@@ -56,8 +85,15 @@ void fill_region(const Case& c, const RegionSpec& r, int index, int layers_defau
     // anchor the lattice on the bounding box (or on `origin`) so adjacent regions line up
     if (!r.origin.empty())
       for (int a = 0; a < 2; ++a) lo[a] = r.origin[a] + std::floor((lo[a] - r.origin[a]) / dp + 1e-9) * dp;
-    lattice(lo, hi, dp, 2, [&](const std::array<double, 3>& p) {
-      if (inside_polygon(r.points, p[0], p[1])) add(p);
+    if (!c.lattice_surface.empty()) {  // columns shifted: a row more on either side
+      lo[1] -= dp;
+      hi[1] += dp;
+    }
+    lattice(lo, hi, dp, 2, [&](std::array<double, 3> p) {
+      const double shift = column_shift(c, lo[1], p[0]);
+      const bool in = inside_polygon(r.points, p[0], p[1] + 0.5 * shift);
+      p[1] += shift;
+      if (in) add(p);
     });
   } else {  // tank: the shell of `layers` particles around the interior box
     const int L = r.layers > 0 ? r.layers : layers_default;
@@ -71,11 +107,15 @@ void fill_region(const Case& c, const RegionSpec& r, int index, int layers_defau
     std::vector<double> in_hi(dim);
     for (int a = 0; a < dim; ++a)
       in_hi[a] = r.min[a] + std::floor((r.max[a] - r.min[a]) / dp + 1e-9) * dp;
-    lattice(lo, hi, dp, dim, [&](const std::array<double, 3>& p) {
+    // shifted columns: which particles are wall is decided on the plain lattice (the floor keeps
+    // its layers), then the column moves with the soil above it, so the two stay dp apart
+    lattice(lo, hi, dp, dim, [&](std::array<double, 3> p) {
       bool interior = true;
       for (int a = 0; a < dim; ++a)
         if (!c.periodic[a]) interior = interior && p[a] > r.min[a] && p[a] < in_hi[a];
-      if (!interior) add(p);
+      if (interior) return;
+      if (dim == 2) p[1] += column_shift(c, lo[1], p[0]);
+      add(p);
     });
   }
   if (out.size() == before) {

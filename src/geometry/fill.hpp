@@ -2,6 +2,8 @@
 // Boxes and polygons are filled at min + (i + 1/2) dp; a tank puts `layers` of wall particles
 // outside its interior box, so the wall surface is the interior boundary and the first fluid
 // and wall particles sit dp/2 on either side of it. A tank has no walls across periodic axes.
+// With [lattice] surface (2D) every region's columns shift vertically by at most dp/2 so the
+// surface lies dp/2 above a row: walls, soil and water shift alike and stay on one lattice.
 #pragma once
 #include <vector>
 
