@@ -5,6 +5,7 @@
 
 #include "case/case.hpp"
 #include "case/expression.hpp"
+#include "support/case_error.hpp"
 #include "util/error.hpp"
 
 namespace geosph {
@@ -37,14 +38,7 @@ TEST(Case, OverridesApplyAndRescaleGeometry) {
   EXPECT_TRUE(found);
 }
 
-std::string error_of(const std::vector<std::string>& sets) {
-  try {
-    load_case(dam_break, sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::vector<std::string>& sets) { return case_error(dam_break, sets); }
 
 TEST(Case, UnknownKeysAreNamedWithTheValidOnes) {
   const std::string e = error_of({"sph.alfa=0.1"});

@@ -6,6 +6,7 @@
 
 #include "case/case.hpp"
 #include "geometry/fill.hpp"
+#include "support/case_error.hpp"
 #include "util/error.hpp"
 
 namespace geosph {
@@ -75,14 +76,7 @@ TEST(Fill, PlainLatticeMakesTheSlopeAStaircase) {
   EXPECT_GT(hi - lo, 0.8 * c.dp);  // the top row's gap to the ground runs through a whole row
 }
 
-std::string error_of(const std::vector<std::string>& sets) {
-  try {
-    load_case(model_03, sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::vector<std::string>& sets) { return case_error(model_03, sets); }
 
 TEST(Fill, BadSurfacesAreNamed) {
   EXPECT_NE(error_of({"lattice.surface=[[0.0, 1.0]]"}).find("lattice.surface"), std::string::npos);
