@@ -42,6 +42,20 @@ double column_shift(const Case& c, double base, double x) {
   return (u - std::ceil(u - 0.5 - 1e-6)) * c.dp;  // a half-row tie goes up in every region alike
 }
 
+// 2D lattice over [lo, hi) whose columns follow the surface: a row more on either side, each point
+// shifted, kept where keep(x, y tested at half the shift) holds (column_shift says why half).
+template <class Keep, class F>
+void shifted_lattice(const Case& c, std::vector<double> lo, std::vector<double> hi, Keep&& keep, F&& f) {
+  lo[1] -= c.dp;
+  hi[1] += c.dp;
+  lattice(lo, hi, c.dp, 2, [&](std::array<double, 3> p) {
+    const double shift = column_shift(c, lo[1], p[0]);
+    const bool in = keep(p[0], p[1] + 0.5 * shift);
+    p[1] += shift;
+    if (in) f(p);
+  });
+}
+
 bool inside_polygon(const std::vector<std::array<double, 2>>& poly, double x, double y) {
   bool in = false;  // even-odd rule
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
@@ -66,15 +80,8 @@ void fill_region(const Case& c, const RegionSpec& r, int index, int layers_defau
   };
   if (r.type == "box" && c.lattice_surface.empty()) {
     lattice(r.min, r.max, dp, dim, add);
-  } else if (r.type == "box") {  // 2D, columns shifted: a row more on either side, kept inside the box
-    std::vector<double> lo = r.min, hi = r.max;
-    lo[1] -= dp;
-    hi[1] += dp;
-    lattice(lo, hi, dp, 2, [&](std::array<double, 3> p) {
-      const double shift = column_shift(c, lo[1], p[0]), tested = p[1] + 0.5 * shift;
-      p[1] += shift;
-      if (tested >= r.min[1] && tested < r.max[1]) add(p);
-    });
+  } else if (r.type == "box") {  // 2D, columns shifted
+    shifted_lattice(c, r.min, r.max, [&](double, double y) { return y >= r.min[1] && y < r.max[1]; }, add);
   } else if (r.type == "polygon") {
     std::vector<double> lo{r.points[0][0], r.points[0][1]}, hi = lo;
     for (const auto& p : r.points)
@@ -85,16 +92,13 @@ void fill_region(const Case& c, const RegionSpec& r, int index, int layers_defau
     // anchor the lattice on the bounding box (or on `origin`) so adjacent regions line up
     if (!r.origin.empty())
       for (int a = 0; a < 2; ++a) lo[a] = r.origin[a] + std::floor((lo[a] - r.origin[a]) / dp + 1e-9) * dp;
-    if (!c.lattice_surface.empty()) {  // columns shifted: a row more on either side
-      lo[1] -= dp;
-      hi[1] += dp;
-    }
-    lattice(lo, hi, dp, 2, [&](std::array<double, 3> p) {
-      const double shift = column_shift(c, lo[1], p[0]);
-      const bool in = inside_polygon(r.points, p[0], p[1] + 0.5 * shift);
-      p[1] += shift;
-      if (in) add(p);
-    });
+    auto in_polygon = [&](double x, double y) { return inside_polygon(r.points, x, y); };
+    if (c.lattice_surface.empty())
+      lattice(lo, hi, dp, 2, [&](const std::array<double, 3>& p) {
+        if (in_polygon(p[0], p[1])) add(p);
+      });
+    else
+      shifted_lattice(c, lo, hi, in_polygon, add);
   } else {  // tank: the shell of `layers` particles around the interior box
     const int L = r.layers > 0 ? r.layers : layers_default;
     std::vector<double> lo = r.min, hi = r.max;
