@@ -16,8 +16,9 @@ Writes into RUN_DIR:
                     against time (the case's displacement probes), downslope positive
   displacement.png  the same, plotted
 and prints, per section and snapshot, the largest and the mean deviation from the analytic line away
-from the surface, the layer interfaces and the floor (4 h, twice the kernel support), and the largest displacement of any
-soil particle in the last snapshot. Exit status 1 when the run folder is incomplete.
+from the surface, the layer interfaces and the floor (4 h, twice the kernel support), the largest displacement of any
+soil particle in the last snapshot, and (Models 03, 04) the film layer's mean drift and speed along the slope there
+with the largest displacement of the soil outside it. Exit status 1 when the run folder is incomplete.
 """
 import argparse
 import csv
@@ -137,6 +138,26 @@ def column(path, xs, dp):
     return t, x[sel, 1], -stress[sel, 3], water_top, largest, soil_top  # Tensor6: xx xy xz yy yz zz
 
 
+def film_state(path, case):
+    """The film layer on the slope (reference x0 < X < x1): its mean downslope displacement and
+    velocity (along -x, m and m/s), and the largest displacement of any other soil particle; None
+    when the case has no film. Soil materials are numbered in name order (soil_densities)."""
+    mats = case["materials"]
+    soils = [n for n in sorted(mats) if mats[n].get("model") in ("drucker_prager", "film")]
+    films = [k for k, n in enumerate(soils) if mats[n].get("model") == "film"]
+    if not films:
+        return None
+    g = case["geometry"]
+    with h5py.File(path, "r") as f:
+        x, X, kind, mat, v = (f[k][:] for k in ("position", "reference_position", "kind", "material", "velocity"))
+    soil = kind == 1
+    film = soil & np.isin(mat, films)
+    on_slope = film & (X[:, 0] > g["x0"]) & (X[:, 0] < g["x1"])
+    others = soil & ~film
+    largest = float(np.hypot(*(x - X)[others, :2].T).max()) if others.any() else float("nan")
+    return -float((x - X)[on_slope, 0].mean()), -float(v[on_slope, 0].mean()), largest
+
+
 def read_probes(run):
     with open(os.path.join(run, "probes.csv")) as f:
         rd = csv.DictReader(f)
@@ -228,6 +249,11 @@ def main():
             plots[(sec, label)] = (ys - y, sv, zs, sm, ref, t, interfaces)
             for d, s, r, k in zip(zs, sm, ref, keep):
                 rows.append([sec, label, f"{t:.4f}", f"{d:.4f}", f"{s:.6g}", f"{r:.6g}", int(k)])
+    fs = film_state(last, case)
+    if fs is not None:
+        print(f"{a.run}: the film layer on the slope at t = {plots[(a.sections.split(',')[0], 'end')][5]:.2f} s: "
+              f"{1e3 * fs[0]:.1f} mm downslope on average, moving at {1e3 * fs[1]:.1f} mm/s; largest "
+              f"displacement of the other soil {1e3 * fs[2]:.1f} mm")
     with open(os.path.join(a.run, "sections.csv"), "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
         w.writerow(["section", "snapshot", "time", "depth_m", "sigma_v_eff_smoothed_Pa", "analytic_Pa", "compared"])

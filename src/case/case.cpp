@@ -131,8 +131,11 @@ void read_soil(Section& m, Case& c, SoilSpec& s) {
 
 // model = "film": the water film between soil layers, as a layer with no shear strength (c = phi =
 // 0: the Drucker-Prager return keeps only the isotropic stress), which carries the weight above it
-// (K0 = 1: at rest the stress is isotropic). No artificial viscosity unless asked: the film should
-// shear freely.
+// (K0 = 1: at rest the stress is isotropic). Its artificial viscosity defaults to alpha = 0.05, a
+// third of the soils': with none, a film layer under a cap on a slope drained downslope faster and
+// faster once the settling's damping stopped (Model 03: 94 mm by 4 s), at 0.02-0.03 it still sped
+// up, and every 0.01 of it costs the block test's free slide about 1.3 % of g sin(theta)
+// (docs/validation/water_film.md).
 void read_film(Section& m, SoilSpec& s) {
   s.film = true;
   s.density = m.number("density", 1000.0);
@@ -140,7 +143,7 @@ void read_film(Section& m, SoilSpec& s) {
   read_elastic(m, s, true);
   s.phi = s.psi = s.c = 0;
   s.cone = "plane_strain";
-  s.alpha = m.number("alpha", 0.0);
+  s.alpha = m.number("alpha", 0.05);
   s.beta = 0;
   if (s.alpha < 0) m.fail("alpha", "must be >= 0");
   s.K0 = 1;

@@ -4,13 +4,16 @@
 //   Tilted 15 deg with the film: the block accelerates at g sin(theta) (2.539 m/s^2); gate 10 %
 //   on the acceleration fitted to u = a t^2 / 2 over the first 0.2 s. A real 0.02 m water film
 //   would resist with mu U / t <= 1e-3 * 0.51 / 0.02 = 0.026 Pa against the block's driving
-//   rho g H sin(theta) = 457 Pa (6e-5): left out. The bed stays (< 0.1 mm).
+//   rho g H sin(theta) = 457 Pa (6e-5): left out. The film layer's own artificial viscosity
+//   (alpha = 0.05, which keeps the models' film from draining ever faster) is what slows the slide
+//   here. The bed stays (< 0.1 mm).
 //   Level with the film: no lateral displacement (< 0.01 mm).
 //   Tilted 15 deg on the dry bed (the film layer made sand): below the sand's Drucker-Prager angle
 //   phi* = atan(3 alpha_phi) = 25.7 deg (phi = 30), the bed only shears elastically and holds:
 //   the block moves less than 1 % of the free slide (0.5 mm) and less than 0.1 mm over 0.1-0.2 s;
 //   tilted 30 deg, past phi*, the same bed fails and the block moves more than 5 mm by 0.2 s.
-// Measured: a = g sin(theta) +0.1 %, bed 0.03 mm; level 0; dry 0.09 mm at 15 deg, 20.1 mm at 30 deg
+// Measured: a = g sin(theta) -5.6 % (+0.1 % with the film's alpha = 0), bed 0.007 mm; level 0; dry
+// 0.09 mm at 15 deg, 20.1 mm at 30 deg
 // (docs/validation/water_film.md). Four runs of ~1,100 particles, 0.2 s: about 12 s.
 // And the state the four models settle from (cases/water_film/saturated_layer_2d.toml): a level
 // layer of their saturated sand, water table at the surface, periodic along x, settled for 1.5 s
