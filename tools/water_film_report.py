@@ -43,16 +43,19 @@ def surface(g, x):
     return g["y0"] + g["slope"] * np.clip(x - g["x0"], 0.0, g["x1"] - g["x0"])
 
 
+def soil_materials(case):
+    """The soil materials' tables in the snapshot's material numbering (soil materials in name
+    order, as the case reader numbers them)."""
+    mats = case["materials"]
+    return [mats[n] for n in sorted(mats) if mats[n].get("model") in ("drucker_prager", "film")]
+
+
 def soil_densities(case):
-    """(dry, buoyant or None) density of each soil material, in the snapshot's material numbering
-    (soil materials in name order, as the case reader numbers them)."""
+    """(dry, buoyant or None) density of each soil material, numbered as soil_materials."""
     mats = case["materials"]
     rho_w = next((m.get("density", 1000.0) for m in mats.values() if m.get("model") == "tait"), 1000.0)
     out = []
-    for name in sorted(mats):
-        m = mats[name]
-        if m.get("model") not in ("drucker_prager", "film"):
-            continue
+    for m in soil_materials(case):
         if "grain_density" in m:
             n, rg = m["porosity"], m["grain_density"]
             out.append(((1 - n) * rg, (1 - n) * (rg - rho_w)))
@@ -139,23 +142,22 @@ def column(path, xs, dp):
 
 
 def film_state(path, case):
-    """The film layer on the slope (reference x0 < X < x1): its mean downslope displacement and
-    velocity (along -x, m and m/s), and the largest displacement of any other soil particle; None
-    when the case has no film. Soil materials are numbered in name order (soil_densities)."""
-    mats = case["materials"]
-    soils = [n for n in sorted(mats) if mats[n].get("model") in ("drucker_prager", "film")]
-    films = [k for k, n in enumerate(soils) if mats[n].get("model") == "film"]
+    """The film layer on the slope (reference x0 < X < x1) in one snapshot: its time, the film's
+    mean downslope displacement and velocity (along -x, m and m/s), and the largest displacement of
+    any other soil particle; None when the case has no film."""
+    films = [k for k, m in enumerate(soil_materials(case)) if m.get("model") == "film"]
     if not films:
         return None
     g = case["geometry"]
     with h5py.File(path, "r") as f:
         x, X, kind, mat, v = (f[k][:] for k in ("position", "reference_position", "kind", "material", "velocity"))
+        t = float(f.attrs["time"])
     soil = kind == 1
     film = soil & np.isin(mat, films)
     on_slope = film & (X[:, 0] > g["x0"]) & (X[:, 0] < g["x1"])
     others = soil & ~film
     largest = float(np.hypot(*(x - X)[others, :2].T).max()) if others.any() else float("nan")
-    return -float((x - X)[on_slope, 0].mean()), -float(v[on_slope, 0].mean()), largest
+    return t, -float((x - X)[on_slope, 0].mean()), -float(v[on_slope, 0].mean()), largest
 
 
 def read_probes(run):
@@ -251,9 +253,9 @@ def main():
                 rows.append([sec, label, f"{t:.4f}", f"{d:.4f}", f"{s:.6g}", f"{r:.6g}", int(k)])
     fs = film_state(last, case)
     if fs is not None:
-        print(f"{a.run}: the film layer on the slope at t = {plots[(a.sections.split(',')[0], 'end')][5]:.2f} s: "
-              f"{1e3 * fs[0]:.1f} mm downslope on average, moving at {1e3 * fs[1]:.1f} mm/s; largest "
-              f"displacement of the other soil {1e3 * fs[2]:.1f} mm")
+        t, drift, speed, others = fs
+        print(f"{a.run}: the film layer on the slope at t = {t:.2f} s: {1e3 * drift:.1f} mm downslope on average, "
+              f"moving at {1e3 * speed:.1f} mm/s; largest displacement of the other soil {1e3 * others:.1f} mm")
     with open(os.path.join(a.run, "sections.csv"), "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
         w.writerow(["section", "snapshot", "time", "depth_m", "sigma_v_eff_smoothed_Pa", "analytic_Pa", "compared"])
