@@ -30,6 +30,16 @@
 #define GEOSPH_FILTER_BUFFER 32  // CPUs: filter candidates branch-free into this buffer
 #endif
 
+// One SIMD loop over a Verlet row on CPUs (lanes = row entries, the neighbours' fields gathered),
+// over whole vectors of 64 bytes (rows are padded); device compilers run it as a plain loop.
+#if defined(_OPENMP) && !defined(__CUDA_ARCH__) && !defined(__HIP_DEVICE_COMPILE__) && !defined(__SYCL_DEVICE_ONLY__)
+#define GEOSPH_ROW_SIMD _Pragma("omp simd reduction(+ : s0, s1, s2, s3, s4, s5, s6, s7)")
+#define GEOSPH_ROW_LANES int(64 / sizeof(Real))
+#else
+#define GEOSPH_ROW_SIMD
+#define GEOSPH_ROW_LANES 1
+#endif
+
 namespace geosph {
 
 template <int D>
@@ -49,7 +59,7 @@ struct CellGrid {
   IntView counts;      // scratch for the counting sort (ncells)
   VectorView<D> xs;    // positions in `sorted` order: the distance test streams them contiguously
   int rows = 0;          // particles [0, rows) have a Verlet row; 0: every query scans cells
-  int row_stride = 0;    // slots per row in row_nbr: the longest row the build allowed + 1 spare
+  int row_stride = 0;    // slots per row in row_nbr: the longest row the build allowed + 1 spare, in whole 16s
   IntView row_count;     // entries in each row
   IntView row_nbr;       // row i at [i row_stride, i row_stride + row_count(i)), in the build's cell-scan order
   VectorView<D> xl;      // current positions, for the rows' distance tests
@@ -57,6 +67,12 @@ struct CellGrid {
   // 64-bit offsets: n x row_stride passes 2^31 at about 17 M particles in 3D
   KOKKOS_INLINE_FUNCTION std::size_t row_begin(int i) const { return std::size_t(i) * std::size_t(row_stride); }
   KOKKOS_INLINE_FUNCTION std::size_t row_end(int i) const { return row_begin(i) + std::size_t(row_count(i)); }
+  // A row's length rounded up to whole SIMD vectors (the padding repeats the particle itself).
+  static constexpr int row_lanes = GEOSPH_ROW_LANES;
+  // Sums over rows run as SIMD loops in 3D only: in 2D a row (~23 entries) is too short for the
+  // gathers to pay (bench/README.md: 2D fluid gather 4.0 -> 4.4 ms, 3D 14.9 -> 10.5 ms).
+  static constexpr bool simd_rows = D == 3;
+  KOKKOS_INLINE_FUNCTION static int padded_count(int count) { return (count + row_lanes - 1) / row_lanes * row_lanes; }
 
   KOKKOS_INLINE_FUNCTION int axis_cell(Real xa, int a) const {
     int c = int(math::floor((xa - lo[a]) * inv_cell[a]));
@@ -101,6 +117,81 @@ struct CellGrid {
   KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbour(const Vec<D>& xi, int self, F&& f) const {
     if (self >= 0 && self < rows) for_each_in_row<Coincident>(xi, self, f);
     else scan_cells<Coincident>(xi, self, support2, f);
+  }
+
+  // Sums a masked pair law over the neighbours of a particle: sum[0..N) += the terms
+  // f(j, r_ij, r2, keep, c) writes to c[0..N), for every candidate j of the particle's row (or,
+  // without a row, every neighbour the cell scan finds, keep = true). f must return terms that
+  // are zero when keep is false and be branch-free: on CPUs the row is one SIMD loop over its
+  // entries, so the row's sum runs in the order of the vector lanes, fixed by the row alone.
+  template <int N, bool Coincident = false, class F, class G>
+  KOKKOS_FORCEINLINE_FUNCTION void sum_over_neighbours(const Vec<D>& xi, int self, F& f, G& g, Real (&sum)[N]) const {
+    static_assert(N >= 1 && N <= 8, "up to 8 summed terms");
+    Real s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;
+    auto add = [&](const Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
+      s0 += c[0];
+      if constexpr (N > 1) s1 += c[1];
+      if constexpr (N > 2) s2 += c[2];
+      if constexpr (N > 3) s3 += c[3];
+      if constexpr (N > 4) s4 += c[4];
+      if constexpr (N > 5) s5 += c[5];
+      if constexpr (N > 6) s6 += c[6];
+      if constexpr (N > 7) s7 += c[7];
+    };
+    auto filtered = [&](int j, const Vec<D>& rij, Real r) GEOSPH_INLINE_LAMBDA {
+      Real c[N];
+      g(j, rij, r, true, c);
+      add(c);
+    };
+    if constexpr (simd_rows) {
+      if (self >= 0 && self < rows) sum_row<N, Coincident>(xi, self, f, s0, s1, s2, s3, s4, s5, s6, s7);
+      else scan_cells<Coincident>(xi, self, support2, filtered);
+    } else {
+      for_each_neighbour<Coincident>(xi, self, filtered);
+    }
+    const Real s[8] = {s0, s1, s2, s3, s4, s5, s6, s7};
+    for (int k = 0; k < N; ++k) sum[k] += s[k];
+  }
+
+  // The SIMD loop behind sum_over_neighbours (a function of its own: the OpenMP reduction needs
+  // its accumulators as plain variables).
+  template <int N, bool Coincident, class F>
+  KOKKOS_FORCEINLINE_FUNCTION void sum_row(const Vec<D>& xi, int self, F& f, Real& r0, Real& r1, Real& r2_,
+                                           Real& r3, Real& r4, Real& r5, Real& r6, Real& r7) const {
+    const int* nbr = row_nbr.data() + row_begin(self);
+    const int count = padded_count(row_count(self));
+    // loop invariants in locals: the vectoriser speculates nothing it has to load from *this
+    const Real radius2 = support2;
+    Real period[D], half[D];
+    for (int a = 0; a < D; ++a) {
+      period[a] = periodic[a] ? length[a] : Real(0);
+      half[a] = Real(0.5) * length[a];
+    }
+    Real s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;
+    GEOSPH_ROW_SIMD
+    for (int k = 0; k < count; ++k) {
+      const int j = nbr[k];
+      Vec<D> rij;
+      auto axis = [&](int a) GEOSPH_INLINE_LAMBDA {
+        const Real d = xi[a] - xl(j, a);  // minimum image, branch-free
+        rij[a] = d - period[a] * (Real(d > half[a]) - Real(d < -half[a]));
+      };
+      axis(0);  // no loop over axes: the SIMD loop must hold no inner loop
+      if constexpr (D > 1) axis(1);
+      if constexpr (D > 2) axis(2);
+      const Real r2 = dot(rij, rij);
+      Real c[N];
+      f(j, rij, math::sqrt(r2), (r2 < radius2) & (Coincident | (r2 > Real(0))) & (j != self), c);
+      s0 += c[0];
+      if constexpr (N > 1) s1 += c[1];
+      if constexpr (N > 2) s2 += c[2];
+      if constexpr (N > 3) s3 += c[3];
+      if constexpr (N > 4) s4 += c[4];
+      if constexpr (N > 5) s5 += c[5];
+      if constexpr (N > 6) s6 += c[6];
+      if constexpr (N > 7) s7 += c[7];
+    }
+    r0 += s0; r1 += s1; r2_ += s2; r3 += s3; r4 += s4; r5 += s5; r6 += s6; r7 += s7;
   }
 
   // Calls f(begin, end) for each contiguous range of `sorted` holding the cells around xi, in
@@ -242,8 +333,9 @@ void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n);
 // Builds the Verlet rows of particles [0, n) from positions x_build (a cell list of them first;
 // rows in cell-scan order, the particle itself left out, coincident particles kept), and points
 // the rows' distance tests at x_now. One scan of the candidates into rows of a fixed stride; a row
-// longer than the stride widens it (to the longest row + 1/8) and the scan runs again (allocation
-// only then). Deterministic for any thread count.
+// longer than the stride widens it (to the longest row + 1/8, rounded up to 16 slots) and the
+// scan runs again (allocation only then). Each row is padded with the particle itself to whole
+// SIMD vectors (padded_count). Deterministic for any thread count.
 template <int D>
 void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const VectorView<D>& x_now, int n);
 

@@ -107,8 +107,11 @@ void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const Ve
       Kokkos::parallel_reduce(
           "geosph::neighbour::row_fill", Kokkos::RangePolicy<>(0, n),
           KOKKOS_LAMBDA(int i, int& m) {
-            const int c = g.collect_row(load<D>(x_build, i), i, &nbr(std::size_t(i) * stride), stride - 1);
+            int* row = &nbr(std::size_t(i) * stride);
+            const int c = g.collect_row(load<D>(x_build, i), i, row, stride - 1);
             count(i) = c;
+            // the SIMD loop runs whole vectors: pad the row with the particle itself (never kept)
+            for (int k = c; k < g.padded_count(c) && k < stride; ++k) row[k] = i;
             if (c > m) m = c;
           },
           Kokkos::Max<int>(longest));
@@ -124,7 +127,9 @@ void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const Ve
           Kokkos::Max<int>(longest));
     }
     if (stride > 0 && longest < stride) break;
-    grid.row_stride = longest + longest / 8 + 2;  // + 1 spare slot (collect_row)
+    // + 1 spare slot (collect_row); a multiple of 16 entries, so every row starts 64-byte aligned
+    // and holds its padding (row_lanes divides 16)
+    grid.row_stride = (longest + longest / 8 + 2 + 15) / 16 * 16;
   }
   grid.xl = x_now;
   grid.rows = n;

@@ -30,35 +30,60 @@ struct FluidRates {
     DiffusionCoefficients diff;
   };
 
-  // Everything neighbour j adds to particle i (nothing from soil or a sieve wall).
-  KOKKOS_FORCEINLINE_FUNCTION void pair(const Self& s, int j, const Vec<D>& r_ij, Real r,
-                                        Real& drho, Vec<D>& acc, Vec<D>& pacc) const {
+  // Summed terms: the density rate, the acceleration and (porous) its pressure part.
+  static constexpr int N = Porous ? 1 + 2 * D : 1 + D;
+
+  // Everything neighbour j adds to particle i, written to c (nothing from soil or a sieve wall).
+  // Masked (a SIMD row): zero unless keep, every load unconditional and every choice a select,
+  // a skipped neighbour being a zero kernel gradient, which every term is proportional to.
+  // Otherwise (keep is true) skipped neighbours return early: the scalar loop runs faster with
+  // the branches (2D fluid gather 4.3 ms masked against 3.5 ms, bench/README.md).
+  template <bool Masked>
+  KOKKOS_FORCEINLINE_FUNCTION void pair(const Self& s, int j, const Vec<D>& r_ij, Real r, bool keep,
+                                        Real (&c)[N]) const {
     const int kind_j = P.kind(j), mat_j = P.mat(j);
-    const bool wall = kind_j == int(Kind::Wall);
-    if (kind_j == int(Kind::Soil) || (prm.sieve_walls && wall && walls(mat_j).sieve)) return;
-    const Real F = prm.kernel.dWdr_over_r(r);
+    const bool wall = kind_j == int(Kind::Wall), fluid = kind_j == int(Kind::Fluid);
+    Real F = prm.kernel.dWdr_over_r(r);
+    if constexpr (Masked) {
+      // read for every neighbour (the wall table has at least one entry, Simulation sees to it)
+      const int sieve = walls(wall ? mat_j : 0).sieve;
+      F = (keep & (fluid | (wall & (sieve == 0)))) ? F : Real(0);
+    } else if (!fluid && !(wall && !(prm.sieve_walls && walls(mat_j).sieve))) {
+      for (int k = 0; k < N; ++k) c[k] = 0;
+      return;
+    }
     const Vec<D> gradW = F * r_ij;
     const Real m_j = P.m(j), rho_j = P.rho(j), inv_rho_j = Real(1) / rho_j;
     // continuity uses the wall's own velocity, viscosity the Adami-extrapolated one
     const Vec<D> v_j = load<D>(P.v, j);
     Real d = continuity_term(m_j, s.v - v_j, gradW);
-    const Real c_j = wall ? s.f.c0 : fluids(wall ? s.mat : mat_j).c0;
-    if (prm.diffusion != DensityDiffusion::None) {
-      const Real n_j = Porous ? (wall ? Real(1) : P.porosity(j)) : Real(1);
-      const Real t = Porous ? s.n * density_diffusion_term(s.diff, prm.gravity, s.rho / s.n, rho_j / n_j,
-                                                            m_j * inv_rho_j, r_ij, F)
-                            : density_diffusion_term(s.diff, prm.gravity, s.rho, rho_j, m_j * inv_rho_j, r_ij, F);
-      d += wall ? Real(0) : t;
+    const Real c_j = fluids(fluid ? mat_j : s.mat).c0;
+    Real n_j = 1;
+    if constexpr (Porous) {
+      const Real porosity_j = P.porosity(j);
+      n_j = fluid ? porosity_j : Real(1);
     }
+    const Real t = Porous ? s.n * density_diffusion_term(s.diff, prm.gravity, s.rho / s.n, rho_j / n_j,
+                                                          m_j * inv_rho_j, r_ij, F)
+                          : density_diffusion_term(s.diff, prm.gravity, s.rho, rho_j, m_j * inv_rho_j, r_ij, F);
+    const Real t_on = prm.diffusion == DensityDiffusion::None ? Real(0) : t;
+    d += wall ? Real(0) : t_on;
     const Vec<D> ap = pressure_acceleration(m_j, s.p, P.p(j), s.inv_rho * inv_rho_j, gradW);
     Vec<D> vg_j;
-    for (int a = 0; a < D; ++a) vg_j[a] = wall ? P.vg(j, a) : v_j[a];
+    if constexpr (Masked) {
+      const Vec<D> vw_j = load<D>(P.vg, j);
+      GEOSPH_UNROLL
+      for (int a = 0; a < D; ++a) vg_j[a] = wall ? vw_j[a] : v_j[a];
+    } else {
+      for (int a = 0; a < D; ++a) vg_j[a] = wall ? P.vg(j, a) : v_j[a];
+    }
     const Vec<D> av = viscous_acceleration<D, true>(prm, m_j, Real(0.5) * (s.f.c0 + c_j), Real(0.5) * (s.rho + rho_j),
                                            s.v - vg_j, r_ij, r, gradW);
-    drho += d;
+    c[0] = d;
+    GEOSPH_UNROLL
     for (int a = 0; a < D; ++a) {
-      acc[a] += ap[a] + av[a];
-      if (Porous) pacc[a] += ap[a];
+      c[1 + a] = ap[a] + av[a];
+      if constexpr (Porous) c[1 + D + a] = ap[a];
     }
   }
 
@@ -73,14 +98,24 @@ struct FluidRates {
     s.f = fluids(s.mat);
     s.diff = diffusion_coefficients(prm, s.f);
     s.n = Porous ? P.porosity(i) : Real(1);
-    Real drho = 0;
-    Vec<D> acc = prm.gravity, pacc = Vec<D>::zero();
-    grid.for_each_neighbour(s.x, i, [&](int j, const Vec<D>& r_ij, Real r) GEOSPH_INLINE_LAMBDA {
-      pair(s, j, r_ij, r, drho, acc, pacc);
-    });
-    P.drho(i) = drho;
+    Real sum[N] = {};
+    for (int a = 0; a < D; ++a) sum[1 + a] = prm.gravity[a];
+    auto masked = [&](int j, const Vec<D>& r_ij, Real r, bool keep, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
+      pair<true>(s, j, r_ij, r, keep, c);
+    };
+    auto branchy = [&](int j, const Vec<D>& r_ij, Real r, bool keep, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
+      pair<false>(s, j, r_ij, r, keep, c);
+    };
+    grid.template sum_over_neighbours<N>(s.x, i, masked, branchy, sum);
+    P.drho(i) = sum[0];
+    Vec<D> acc;
+    for (int a = 0; a < D; ++a) acc[a] = sum[1 + a];
     store<D>(P.a, i, acc);
-    if (Porous) store<D>(P.grad_p, i, -s.rho * pacc);
+    if constexpr (Porous) {
+      Vec<D> pacc;
+      for (int a = 0; a < D; ++a) pacc[a] = sum[1 + D + a];
+      store<D>(P.grad_p, i, -s.rho * pacc);
+    }
   }
 };
 

@@ -3,8 +3,9 @@
 // and coupling passes through the rows agrees with one through a fresh cell scan to rounding
 // (relative 1e-11 of each field's largest value; a missed or extra neighbour changes a particle's
 // rates by ~1e-2 of it). Cases: the 2D dam break (water, walls), the 2D column collapse (soil,
-// friction walls) and the landslide of Viroulet et al. case 1 at 4 mm (soil and water coupled, the
-// gate lifting).
+// friction walls), the landslide of Viroulet et al. case 1 at 4 mm (soil and water coupled, the
+// gate lifting) and the 3D dam break (a periodic axis; in 3D the rows are summed as SIMD loops
+// over padded rows, cell_grid.hpp, against the cell scan's scalar loop).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -37,14 +38,15 @@ double relative_gap(const std::vector<double>& a, const std::vector<double>& b) 
   return scale > 0 ? gap / scale : gap;
 }
 
+template <int D>
 void check_case(const std::string& name, const std::vector<std::string>& sets) {
   const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/" + name, sets);
-  Simulation<2> sim(c);
+  Simulation<D> sim(c);
   sim.initialise();
   for (int k = 0; k < 150; ++k) sim.advance(sim.next_dt());
   ASSERT_GE(sim.neighbour_row_builds(), 1);
   std::printf("%s: %ld row builds in 150 steps\n", name.c_str(), sim.neighbour_row_builds());
-  Particles<2>& P = sim.particle_views();
+  Particles<D>& P = sim.particle_views();
   const int n = P.n;
   auto fields = [&]() {
     std::vector<std::vector<double>> f = {host_copy(P.a, n), host_copy(P.drho, n)};
@@ -61,7 +63,7 @@ void check_case(const std::string& name, const std::vector<std::string>& sets) {
   }
   sim.evaluate_forces_for_test();
   const auto with_rows = fields();
-  CellGrid<2>& g = sim.grid();
+  CellGrid<D>& g = sim.grid();
   ASSERT_EQ(g.rows, n);
   const int rows = g.rows;
   g.rows = 0;
@@ -80,9 +82,10 @@ void check_case(const std::string& name, const std::vector<std::string>& sets) {
 }
 
 TEST(NeighbourRows, SameRatesAsACellScan) {
-  check_case("dam_break_2d.toml", {"dp=a/25"});
-  check_case("column_collapse_2d.toml", {});
-  check_case("landslide_wave_case1_2d.toml", {"dp=0.004"});
+  check_case<2>("dam_break_2d.toml", {"dp=a/25"});
+  check_case<2>("column_collapse_2d.toml", {});
+  check_case<2>("landslide_wave_case1_2d.toml", {"dp=0.004"});
+  check_case<3>("dam_break_3d.toml", {"dp=a/14"});
 }
 
 }  // namespace
