@@ -7,7 +7,8 @@
 
 // Loops over the D components: unrolled before vectorisation, so a SIMD loop over pairs holds
 // no inner loops.
-#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDA_ARCH__) && !defined(__HIP_DEVICE_COMPILE__)
+// (not under nvcc or hipcc, whose front ends warn on GCC pragmas; device compilers unroll these anyway)
+#if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && !defined(__HIPCC__)
 #define GEOSPH_UNROLL _Pragma("GCC unroll 8")
 #else
 #define GEOSPH_UNROLL

@@ -1,5 +1,5 @@
 // Restart: continuing from a mid-run snapshot reproduces the uninterrupted run bit for bit, for
-// grains (a settling column), for water (the dam break), for soil (the column collapse: stress, plastic strain, the friction
+// grains (a settling column), for water (the dam break, 2D and 3D), for soil (the column collapse: stress, plastic strain, the friction
 // walls' load state, the reference positions) and for moving walls (the accelerated tank). The restart from the snapshot Ctrl-C writes is
 // tested in tests/cli/interrupt.sh.
 #include <gtest/gtest.h>
@@ -45,6 +45,14 @@ TEST(Restart, WaterContinuationIsBitIdentical) {
   expect_restart_bit_identical("dam_break_2d.toml",
                                {"dp=a/20", "time.end=1.5*sqrt(a/(2*9.81))", "time.output_every=0.5*sqrt(a/(2*9.81))"},
                                "water", 2);
+}
+
+TEST(Restart, Water3DContinuationIsBitIdentical) {
+  // The 3D dam break (periodic slab) at a/dp = 14, as above: in 3D the fluid sums its Verlet rows
+  // as SIMD loops, whose lane order must not depend on the row stride the run had grown to.
+  expect_restart_bit_identical("dam_break_3d.toml",
+                               {"dp=a/14", "time.end=1.5*sqrt(a/(2*9.81))", "time.output_every=0.5*sqrt(a/(2*9.81))"},
+                               "water_3d", 2);
 }
 
 TEST(Restart, SoilContinuationIsBitIdentical) {
