@@ -128,20 +128,10 @@ struct CellGrid {
   KOKKOS_FORCEINLINE_FUNCTION void sum_over_neighbours(const Vec<D>& xi, int self, F& f, G& g, Real (&sum)[N]) const {
     static_assert(N >= 1 && N <= 8, "up to 8 summed terms");
     Real s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;
-    auto add = [&](const Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
-      s0 += c[0];
-      if constexpr (N > 1) s1 += c[1];
-      if constexpr (N > 2) s2 += c[2];
-      if constexpr (N > 3) s3 += c[3];
-      if constexpr (N > 4) s4 += c[4];
-      if constexpr (N > 5) s5 += c[5];
-      if constexpr (N > 6) s6 += c[6];
-      if constexpr (N > 7) s7 += c[7];
-    };
     auto filtered = [&](int j, const Vec<D>& rij, Real r) GEOSPH_INLINE_LAMBDA {
       Real c[N];
       g(j, rij, r, true, c);
-      add(c);
+      accumulate<N>(c, s0, s1, s2, s3, s4, s5, s6, s7);
     };
     if constexpr (simd_rows) {
       if (self >= 0 && self < rows) sum_row<N, Coincident>(xi, self, f, s0, s1, s2, s3, s4, s5, s6, s7);
@@ -151,6 +141,20 @@ struct CellGrid {
     }
     const Real s[8] = {s0, s1, s2, s3, s4, s5, s6, s7};
     for (int k = 0; k < N; ++k) sum[k] += s[k];
+  }
+
+  // s_k += c[k] for k < N (named accumulators: an OpenMP reduction cannot take an array).
+  template <int N>
+  KOKKOS_FORCEINLINE_FUNCTION static void accumulate(const Real (&c)[N], Real& s0, Real& s1, Real& s2, Real& s3,
+                                                     Real& s4, Real& s5, Real& s6, Real& s7) {
+    s0 += c[0];
+    if constexpr (N > 1) s1 += c[1];
+    if constexpr (N > 2) s2 += c[2];
+    if constexpr (N > 3) s3 += c[3];
+    if constexpr (N > 4) s4 += c[4];
+    if constexpr (N > 5) s5 += c[5];
+    if constexpr (N > 6) s6 += c[6];
+    if constexpr (N > 7) s7 += c[7];
   }
 
   // The SIMD loop behind sum_over_neighbours (a function of its own: the OpenMP reduction needs
@@ -182,14 +186,7 @@ struct CellGrid {
       const Real r2 = dot(rij, rij);
       Real c[N];
       f(j, rij, math::sqrt(r2), (r2 < radius2) & (Coincident | (r2 > Real(0))) & (j != self), c);
-      s0 += c[0];
-      if constexpr (N > 1) s1 += c[1];
-      if constexpr (N > 2) s2 += c[2];
-      if constexpr (N > 3) s3 += c[3];
-      if constexpr (N > 4) s4 += c[4];
-      if constexpr (N > 5) s5 += c[5];
-      if constexpr (N > 6) s6 += c[6];
-      if constexpr (N > 7) s7 += c[7];
+      accumulate<N>(c, s0, s1, s2, s3, s4, s5, s6, s7);
     }
     r0 += s0; r1 += s1; r2_ += s2; r3 += s3; r4 += s4; r5 += s5; r6 += s6; r7 += s7;
   }
