@@ -70,7 +70,7 @@ struct CellGrid {
   // A row's length rounded up to whole SIMD vectors (the padding repeats the particle itself).
   static constexpr int row_lanes = GEOSPH_ROW_LANES;
   // Sums over rows run as SIMD loops in 3D only: in 2D a row (~23 entries) is too short for the
-  // gathers to pay (bench/README.md: 2D fluid gather 4.0 -> 4.4 ms, 3D 14.9 -> 10.5 ms).
+  // gathers to pay (bench/README.md: 2D fluid gather 4.0 -> 4.4 ms, 3D 13.4 -> 8.8 ms).
   static constexpr bool simd_rows = D == 3;
   KOKKOS_INLINE_FUNCTION static int padded_count(int count) { return (count + row_lanes - 1) / row_lanes * row_lanes; }
 
@@ -119,11 +119,11 @@ struct CellGrid {
     else scan_cells<Coincident>(xi, self, support2, f);
   }
 
-  // Sums a masked pair law over the neighbours of a particle: sum[0..N) += the terms
-  // f(j, r_ij, r2, keep, c) writes to c[0..N), for every candidate j of the particle's row (or,
-  // without a row, every neighbour the cell scan finds, keep = true). f must return terms that
-  // are zero when keep is false and be branch-free: on CPUs the row is one SIMD loop over its
-  // entries, so the row's sum runs in the order of the vector lanes, fixed by the row alone.
+  // Sums a pair law over the neighbours of a particle: sum[0..N) += the terms a law(j, r_ij, r,
+  // keep, c) writes to c[0..N). With simd_rows and a row, f runs for every entry of the padded
+  // row and must write zeros when keep is false, branch-free: on CPUs the row is one SIMD loop,
+  // whose sum runs in the order of the vector lanes, fixed by the row alone. Otherwise g runs for
+  // every neighbour the scalar filter loop keeps (keep = true; it may branch and return early).
   template <int N, bool Coincident = false, class F, class G>
   KOKKOS_FORCEINLINE_FUNCTION void sum_over_neighbours(const Vec<D>& xi, int self, F& f, G& g, Real (&sum)[N]) const {
     static_assert(N >= 1 && N <= 8, "up to 8 summed terms");
