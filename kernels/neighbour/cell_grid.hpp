@@ -120,11 +120,12 @@ struct CellGrid {
   }
 
   // Sums a pair law over the neighbours of a particle: sum[0..N) += the terms a law(j, r_ij, r,
-  // keep, c) writes to c[0..N). With simd_rows and a row, f runs for every entry of the padded
+  // keep, c) writes to c[0..N). With simd_rows (and Simd: a caller whose law does not vectorise
+  // opts out) and a row, f runs for every entry of the padded
   // row and must write zeros when keep is false, branch-free: on CPUs the row is one SIMD loop,
   // whose sum runs in the order of the vector lanes, fixed by the row alone. Otherwise g runs for
   // every neighbour the scalar filter loop keeps (keep = true; it may branch and return early).
-  template <int N, bool Coincident = false, class F, class G>
+  template <int N, bool Coincident = false, bool Simd = simd_rows, class F, class G>
   KOKKOS_FORCEINLINE_FUNCTION void sum_over_neighbours(const Vec<D>& xi, int self, F& f, G& g, Real (&sum)[N]) const {
     static_assert(N >= 1 && N <= 8, "up to 8 summed terms");
     Real s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;
@@ -133,7 +134,7 @@ struct CellGrid {
       g(j, rij, r, true, c);
       accumulate<N>(c, s0, s1, s2, s3, s4, s5, s6, s7);
     };
-    if constexpr (simd_rows) {
+    if constexpr (Simd && simd_rows) {
       if (self >= 0 && self < rows) sum_row<N, Coincident>(xi, self, f, s0, s1, s2, s3, s4, s5, s6, s7);
       else scan_cells<Coincident>(xi, self, support2, filtered);
     } else {

@@ -106,7 +106,9 @@ struct FluidRates {
     auto branchy = [&](int j, const Vec<D>& r_ij, Real r, bool keep, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
       pair<false>(s, j, r_ij, r, keep, c);
     };
-    grid.template sum_over_neighbours<N>(s.x, i, masked, branchy, sum);
+    // the porous law does not vectorise (GCC 12 makes the porosity read a masked load it cannot
+    // emulate): its rows take the scalar loop
+    grid.template sum_over_neighbours<N, false, !Porous>(s.x, i, masked, branchy, sum);
     P.drho(i) = sum[0];
     Vec<D> acc;
     for (int a = 0; a < D; ++a) acc[a] = sum[1 + a];
