@@ -34,7 +34,7 @@ struct SmoothingKernel {
 
   KOKKOS_INLINE_FUNCTION Real support() const { return Real(2) * h; }
 
-  KOKKOS_INLINE_FUNCTION Real W(Real r) const {
+  KOKKOS_FORCEINLINE_FUNCTION Real W(Real r) const {
     const Real q = r * inv_h;
     if (q >= Real(2)) return 0;
     if (type == KernelType::CubicSpline) {
@@ -49,7 +49,7 @@ struct SmoothingKernel {
 
   // dW/dr divided by r, so that grad_i W_ij = (x_i - x_j) * dWdr_over_r(r); finite at r -> 0.
   // Selects, no early returns: the fluid's row loop vectorises through it.
-  KOKKOS_INLINE_FUNCTION Real dWdr_over_r(Real r) const {
+  KOKKOS_FORCEINLINE_FUNCTION Real dWdr_over_r(Real r) const {
     const Real q = r * inv_h;
     const Real s = sigma * inv_h * inv_h;
     Real v;

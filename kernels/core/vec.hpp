@@ -20,35 +20,36 @@ template <int D>
 struct Vec {
   Real c[D];
 
-  KOKKOS_INLINE_FUNCTION static Vec zero() {
+  KOKKOS_FORCEINLINE_FUNCTION static Vec zero() {
     Vec v;
     GEOSPH_UNROLL
     for (int a = 0; a < D; ++a) v.c[a] = Real(0);
     return v;
   }
-  KOKKOS_INLINE_FUNCTION Real& operator[](int a) { return c[a]; }
-  KOKKOS_INLINE_FUNCTION const Real& operator[](int a) const { return c[a]; }
-  KOKKOS_INLINE_FUNCTION Vec& operator+=(const Vec& o) {
+  KOKKOS_FORCEINLINE_FUNCTION Real& operator[](int a) { return c[a]; }
+  KOKKOS_FORCEINLINE_FUNCTION const Real& operator[](int a) const { return c[a]; }
+  KOKKOS_FORCEINLINE_FUNCTION Vec& operator+=(const Vec& o) {
     GEOSPH_UNROLL
     for (int a = 0; a < D; ++a) c[a] += o.c[a];
     return *this;
   }
-  KOKKOS_INLINE_FUNCTION Vec& operator-=(const Vec& o) {
+  KOKKOS_FORCEINLINE_FUNCTION Vec& operator-=(const Vec& o) {
     GEOSPH_UNROLL
     for (int a = 0; a < D; ++a) c[a] -= o.c[a];
     return *this;
   }
 };
 
-template <int D> KOKKOS_INLINE_FUNCTION Vec<D> operator+(Vec<D> a, const Vec<D>& b) { return a += b; }
-template <int D> KOKKOS_INLINE_FUNCTION Vec<D> operator-(Vec<D> a, const Vec<D>& b) { return a -= b; }
-template <int D> KOKKOS_INLINE_FUNCTION Vec<D> operator*(Real s, Vec<D> a) {
+template <int D> KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator+(Vec<D> a, const Vec<D>& b) { return a += b; }
+template <int D> KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator-(Vec<D> a, const Vec<D>& b) { return a -= b; }
+template <int D> KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator-(const Vec<D>& a) { return Vec<D>::zero() - a; }
+template <int D> KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator*(Real s, Vec<D> a) {
   GEOSPH_UNROLL
   for (int k = 0; k < D; ++k) a.c[k] *= s;
   return a;
 }
-template <int D> KOKKOS_INLINE_FUNCTION Vec<D> operator*(Vec<D> a, Real s) { return s * a; }
-template <int D> KOKKOS_INLINE_FUNCTION Real dot(const Vec<D>& a, const Vec<D>& b) {
+template <int D> KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator*(Vec<D> a, Real s) { return s * a; }
+template <int D> KOKKOS_FORCEINLINE_FUNCTION Real dot(const Vec<D>& a, const Vec<D>& b) {
   Real s = 0;
   GEOSPH_UNROLL
   for (int k = 0; k < D; ++k) s += a.c[k] * b.c[k];
@@ -59,13 +60,13 @@ static_assert(std::is_trivially_copyable<Vec<2>>::value, "Vec must be trivially 
 static_assert(std::is_trivially_copyable<Vec<3>>::value, "Vec must be trivially copyable");
 
 // Row i of a View<Real*[D]> as a Vec, and back.
-template <int D, class V> KOKKOS_INLINE_FUNCTION Vec<D> load(const V& view, int i) {
+template <int D, class V> KOKKOS_FORCEINLINE_FUNCTION Vec<D> load(const V& view, int i) {
   Vec<D> r;
   GEOSPH_UNROLL
   for (int a = 0; a < D; ++a) r.c[a] = view(i, a);
   return r;
 }
-template <int D, class V> KOKKOS_INLINE_FUNCTION void store(const V& view, int i, const Vec<D>& r) {
+template <int D, class V> KOKKOS_FORCEINLINE_FUNCTION void store(const V& view, int i, const Vec<D>& r) {
   GEOSPH_UNROLL
   for (int a = 0; a < D; ++a) view(i, a) = r.c[a];
 }

@@ -41,9 +41,12 @@ struct SoilRates {
   WallTable walls;
   SphParams<D> prm;
 
-  KOKKOS_INLINE_FUNCTION static bool nonzero(const SymTensor& t) {
-    return t.xx != Real(0) || t.yy != Real(0) || t.zz != Real(0) || t.xy != Real(0) ||
-           t.xz != Real(0) || t.yz != Real(0);
+  // Whether the components a pair's force reads (the in-plane ones in 2D) are not all zero.
+  template <int Dim>
+  KOKKOS_FORCEINLINE_FUNCTION static bool nonzero(const SymTensor& t) {
+    const bool in_plane = (t.xx != Real(0)) | (t.yy != Real(0)) | (t.xy != Real(0));
+    if constexpr (Dim == 2) return in_plane;
+    return in_plane | (t.zz != Real(0)) | (t.xz != Real(0)) | (t.yz != Real(0));
   }
 
   KOKKOS_INLINE_FUNCTION void operator()(int i) const {
@@ -53,7 +56,7 @@ struct SoilRates {
     const SoilMaterial s_i = soils(P.mat(i));
     const SymTensor sig_i = load_tensor(P.sigma, i);
     const SymTensor R_i = load_tensor(P.R, i);
-    const bool tension_i = nonzero(R_i);
+    const bool tension_i = nonzero<D>(R_i);
     SphParams<D> visc = prm;  // Monaghan coefficients of this soil
     visc.alpha = s_i.alpha;
     visc.beta = s_i.beta;
@@ -62,33 +65,26 @@ struct SoilRates {
     Real wall_W = -1;
     int wall_mat = -1, wall_near = -1, soil_neighbours = 0;
     VelocityGradientSum<D> vg = VelocityGradientSum<D>::zero();
+    // walls' velocity in the slip law (the water's extrapolation is another field in a coupled case)
+    const VectorView<D>& wall_v = P.coupling_fields ? P.vg_soil : P.vg;
     grid.for_each_neighbour(x_i, i, [&](int j, const Vec<D>& r_ij, Real r) GEOSPH_INLINE_LAMBDA {
       const int kind_j = P.kind(j);
       if (kind_j == int(Kind::Fluid)) return;
-      const bool wall = kind_j == int(Kind::Wall);
-      const Real F = prm.kernel.dWdr_over_r(r);
-      const Vec<D> gradW = F * r_ij;
+      const Vec<D> gradW = prm.kernel.dWdr_over_r(r) * r_ij;
       const Real m_j = P.m(j);
-      // walls have no soil density: they mirror the soil particle's (and carry V_j = m_j / rho_j)
-      const Real rho_j = wall ? rho_i : P.rho(j);
       const Real V_j = m_j / P.rho(j);
-      const Real m_eff = V_j * rho_j;  // = m_j for soil; the mirrored mass for walls
-      const Vec<D> v_j = load<D>(P.v, j);
-      drho += continuity_term(m_eff, v_i - v_j, gradW);  // walls: their own velocity
-      const Vec<D> vv_j = wall ? load<D>(P.coupling_fields ? P.vg_soil : P.vg, j) : v_j;  // walls: slip-law velocity
-      vg.add(V_j, vv_j - v_i, r_ij, gradW);
-      const SymTensor sig_j = load_tensor(P.sigma, j);
-      Vec<D> f = stress_acceleration<D>(m_eff, inv_rho_i / rho_j, sig_i + sig_j, gradW);
-      if (!wall) {
-        const SymTensor R_j = load_tensor(P.R, j);
-        if (tension_i || nonzero(R_j))
-          f += artificial_stress_acceleration<D>(m_eff, R_i + R_j, prm.kernel.W(r) / prm.W_dp, s_i.as_n,
-                                                  gradW);
-      }
-      f += viscous_acceleration(visc, m_eff, s_i.c_p, Real(0.5) * (rho_i + rho_j), v_i - vv_j, r_ij, r,
-                                gradW);
-      if (wall) {
-        f += wall_contact_acceleration<D>(prm.dp, s_i.c_p, r_ij, r, v_i - v_j);
+      const Vec<D> v_ij = v_i - load<D>(P.v, j);
+      // m_j (sigma_i + sigma_j) / (rho_i rho_j) = V_j (sigma_i + sigma_j) / rho_i, walls included
+      const Real k_sig = V_j * inv_rho_i;
+      if (kind_j == int(Kind::Wall)) {
+        // walls have no soil density: they mirror the soil particle's (their mass V_j rho_i)
+        const Real m_eff = V_j * rho_i;
+        drho += continuity_term(m_eff, v_ij, gradW);  // the wall's own velocity
+        const Vec<D> vv_ij = v_i - load<D>(wall_v, j);  // the slip law's
+        vg.add(V_j, -vv_ij, r_ij, gradW);
+        Vec<D> f = stress_acceleration<D>(k_sig, sig_i + load_tensor(P.sigma, j), gradW);
+        f += viscous_acceleration(visc, m_eff, s_i.c_p, rho_i, vv_ij, r_ij, r, gradW);
+        f += wall_contact_acceleration<D>(prm.dp, s_i.c_p, r_ij, r, v_ij);
         acc_wall += f;
         wall_grad += V_j * gradW;
         const Real W = prm.kernel.W(r);
@@ -97,10 +93,17 @@ struct SoilRates {
           wall_mat = P.mat(j);
           wall_near = j;
         }
-      } else {
-        acc += f;
-        ++soil_neighbours;
+        return;
       }
+      drho += continuity_term(m_j, v_ij, gradW);
+      vg.add(V_j, -v_ij, r_ij, gradW);
+      Vec<D> f = stress_acceleration<D>(k_sig, sig_i + load_tensor(P.sigma, j), gradW);
+      const SymTensor R_j = load_tensor(P.R, j);
+      if (tension_i || nonzero<D>(R_j))
+        f += artificial_stress_acceleration<D>(m_j, R_i + R_j, prm.kernel.W(r) / prm.W_dp, s_i.as_n, gradW);
+      f += viscous_acceleration(visc, m_j, s_i.c_p, Real(0.5) * (rho_i + P.rho(j)), v_ij, r_ij, r, gradW);
+      acc += f;
+      ++soil_neighbours;
     });
     acc += prm.gravity;
     if (prm.damping > Real(0)) acc -= prm.damping * v_i;

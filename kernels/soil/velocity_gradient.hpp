@@ -27,7 +27,7 @@ struct VelocityGradientSum {
   }
 
   // One neighbour: V_j its volume, v_ji = v_j - v_i, r_ij = x_i - x_j.
-  KOKKOS_INLINE_FUNCTION void add(Real V_j, const Vec<D>& v_ji, const Vec<D>& r_ij, const Vec<D>& gradW) {
+  KOKKOS_FORCEINLINE_FUNCTION void add(Real V_j, const Vec<D>& v_ji, const Vec<D>& r_ij, const Vec<D>& gradW) {
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) {
         G[a][b] += V_j * v_ji[a] * gradW[b];

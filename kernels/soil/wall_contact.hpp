@@ -21,7 +21,7 @@ struct WallContact {
 };
 
 template <int D>
-KOKKOS_INLINE_FUNCTION Vec<D> wall_contact_acceleration(Real dp, Real c_p, const Vec<D>& r_ij, Real r,
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> wall_contact_acceleration(Real dp, Real c_p, const Vec<D>& r_ij, Real r,
                                                         const Vec<D>& v_ij) {
   const Real rc = WallContact::reach * dp;
   if (!(r < rc) || !(r > Real(0))) return Vec<D>::zero();

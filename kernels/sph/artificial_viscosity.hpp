@@ -13,7 +13,7 @@ namespace geosph {
 // flowing water, where that sign is a coin toss: 2D fluid gather 4.98 -> 4.34 ms at 39 k); false
 // skips receding pairs with a branch (for soil, mostly at rest: 2D soil gather 14.1 -> 11.3 ms).
 template <int D, bool Select = false>
-KOKKOS_INLINE_FUNCTION Vec<D> viscous_acceleration(const SphParams<D>& prm, Real m_j, Real c_ij,
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> viscous_acceleration(const SphParams<D>& prm, Real m_j, Real c_ij,
                                                    Real rho_ij, const Vec<D>& v_ij,
                                                    const Vec<D>& r_ij, Real r, const Vec<D>& gradW) {
   const Real vr = dot(v_ij, r_ij);

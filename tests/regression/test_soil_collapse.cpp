@@ -191,6 +191,23 @@ TEST(SoilCollapse, DepositConvergesWithSpacing) {
     area[k] = deposit_area(out, 0.2 / spacings[k]);
     front10[k] = r.deposit_front[2];
     runout[k] = r.probes.back()[column(r, "runout")];
+    if (spacings[k] == 40) {
+      // At L/dp = 40 one particle row is 5 % of H thick, the runout probe's threshold: whether the
+      // front's single row counts is a coin toss, and a change of the CFL number in its 7th digit
+      // moves this front by +-2.5 % (0.410 / 0.421 / 0.431 m; at L/dp = 80 +-0.5 %). The median of
+      // three such runs is the value the gate compares.
+      double rk[3] = {runout[k], 0, 0};
+      const char* cfl[2] = {"sph.cfl=0.2499999", "sph.cfl=0.2500001"};
+      for (int m = 0; m < 2; ++m) {
+        const RunResult p = run_soil_case("column_collapse_2d.toml", {"dp=width/" + n, cfl[m]},
+                                          "soil_collapse_" + n + "_cfl" + std::to_string(m));
+        rk[1 + m] = p.probes.back()[column(p, "runout")];
+      }
+      std::sort(rk, rk + 3);
+      std::printf("collapse, L/dp = 40: runout %.3f / %.3f / %.3f m with cfl 0.25 -+ 1e-7, median %.3f m\n",
+                  rk[0], rk[1], rk[2], rk[1]);
+      runout[k] = rk[1];
+    }
     std::printf("collapse, L/dp = %d: deposit front at 1 / 5 / 10 %% of H thick %.3f / %.3f / %.3f m "
                 "(Lube %.3f m), probe runout %.3f m\n", spacings[k], r.deposit_front[0], r.deposit_front[1],
                 r.deposit_front[2], lube, runout[k]);
