@@ -20,6 +20,9 @@ struct AdamiWall {
     const Vec<D> x_w = load<D>(P.x, w);
     const Vec<D> v_w = load<D>(P.v, w);
     const WallMaterial wm = walls(P.mat(w));
+    // the normals (the wall's own from its wall neighbours, the fluid's or soil's direction) serve
+    // only the slip laws' mirror: a no-slip wall skips its wall neighbours (most of its row)
+    const bool wall_normal = wm.slip != WallSlip::NoSlip;
     Real sumW = 0, sumPW = 0, sumWs = 0, sumWall = 0;
     Vec<D> sumRhoRW = Vec<D>::zero(), sumRhoRWs = Vec<D>::zero(), sumVW = Vec<D>::zero();
     Real sumWallS = 0;
@@ -35,6 +38,7 @@ struct AdamiWall {
     if (reach) grid.for_each_neighbour(x_w, w, [&](int j, const Vec<D>& r_wj, Real r) GEOSPH_INLINE_LAMBDA {
       const int kind_j = P.kind(j);
       if (kind_j == int(Kind::Wall)) {
+        if (!wall_normal) return;
         // the wall's geometric volume, not m / rho: this pass writes the walls' rho
         const Real V_j = P.m(j) / walls(P.mat(j)).rho_ref;
         sumGradWall += (V_j * prm.kernel.dWdr_over_r(r)) * r_wj;
@@ -49,7 +53,7 @@ struct AdamiWall {
         sumWall += W;
         sumVW += W * load<D>(P.v, j);
       }
-      sumGrad += (P.m(j) / P.rho(j) * prm.kernel.dWdr_over_r(r)) * r_wj;
+      if (wall_normal) sumGrad += (P.m(j) / P.rho(j) * prm.kernel.dWdr_over_r(r)) * r_wj;
       if (kind_j == int(Kind::Fluid)) {
         // the true water density: rho~ / n in a coupled case
         const Real rho_j = porous ? P.rho(j) / P.porosity(j) : P.rho(j);
