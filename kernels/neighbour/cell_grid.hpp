@@ -22,6 +22,7 @@
 #include "core/compat.hpp"
 #include "core/particles.hpp"
 #include "core/vec.hpp"
+#include "neighbour/row_collect_simd.hpp"
 
 // Candidates that pass the distance filter are buffered before the pair law runs.
 #if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__) || defined(__SYCL_DEVICE_ONLY__)
@@ -251,6 +252,24 @@ struct CellGrid {
   // to keep it, so out needs one spare slot after cap.
   KOKKOS_FORCEINLINE_FUNCTION int collect_row(const Vec<D>& xi, int self, int* out, int cap) const {
     int count = 0;
+#if GEOSPH_ROW_COLLECT_SIMD
+    if constexpr (std::is_same<Real, double>::value) {
+      static_assert(std::is_same<typename VectorView<D>::array_layout, Kokkos::LayoutRight>::value,
+                    "the SIMD build reads xs as x, y(, z) per particle");
+      double x[D], period[D], half[D];
+      for (int a = 0; a < D; ++a) {
+        x[a] = xi[a];
+        period[a] = periodic[a] ? length[a] : 0.0;
+        half[a] = 0.5 * length[a];
+      }
+      auto range = [&](int begin, int end) {
+        count = collect_range_avx512<D>(xs.data(), sorted.data(), begin, end, x, self, period, half, list2, out,
+                                        count, cap);
+      };
+      for_each_range(xi, range);
+      return count;
+    }
+#endif
     auto range = [&](int begin, int end) GEOSPH_INLINE_LAMBDA {
       for (int s = begin; s < end; ++s) {
         const int j = sorted(s);

@@ -94,40 +94,30 @@ void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const Ve
   grid.rows = 0;  // the build's own cell scans must not walk old rows
   build_cell_list(grid, x_build, n);
   if (int(grid.row_count.extent(0)) < n) grid.row_count = IntView("geosph::row_count", n);
+  // a first build starts from a guess; a row longer than the stride widens it and scans again
+  if (grid.row_stride <= 0) grid.row_stride = 16;
   for (;;) {
     const int stride = grid.row_stride;
-    if (stride > 0 && grid.row_nbr.extent(0) < std::size_t(n) * std::size_t(stride))
+    if (grid.row_nbr.extent(0) < std::size_t(n) * std::size_t(stride))
       grid.row_nbr = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::row_nbr")),
                              std::size_t(n) * std::size_t(stride) + std::size_t(n) * std::size_t(stride) / 8);
     const CellGrid<D> g = grid;
     auto count = grid.row_count;
     auto nbr = grid.row_nbr;
     int longest = 0;
-    if (stride > 0) {
-      Kokkos::parallel_reduce(
-          "geosph::neighbour::row_fill", Kokkos::RangePolicy<>(0, n),
-          KOKKOS_LAMBDA(int i, int& m) {
-            int* row = &nbr(std::size_t(i) * stride);
-            const int c = g.collect_row(load<D>(x_build, i), i, row, stride - 1);
-            count(i) = c;
-            // the SIMD loop runs whole vectors: pad the row with the particle itself (never kept)
-            if (CellGrid<D>::simd_rows)
-              for (int k = c; k < g.padded_count(c) && k < stride; ++k) row[k] = i;
-            if (c > m) m = c;
-          },
-          Kokkos::Max<int>(longest));
-    } else {
-      // first build: count only, with a one-slot scratch row per thread's call
-      Kokkos::parallel_reduce(
-          "geosph::neighbour::row_count", Kokkos::RangePolicy<>(0, n),
-          KOKKOS_LAMBDA(int i, int& m) {
-            int scratch[1];
-            const int c = g.collect_row(load<D>(x_build, i), i, scratch, 0);
-            if (c > m) m = c;
-          },
-          Kokkos::Max<int>(longest));
-    }
-    if (stride > 0 && longest < stride) break;
+    Kokkos::parallel_reduce(
+        "geosph::neighbour::row_fill", Kokkos::RangePolicy<>(0, n),
+        KOKKOS_LAMBDA(int i, int& m) {
+          int* row = &nbr(std::size_t(i) * stride);
+          const int c = g.collect_row(load<D>(x_build, i), i, row, stride - 1);
+          count(i) = c;
+          // the SIMD loop runs whole vectors: pad the row with the particle itself (never kept)
+          if (CellGrid<D>::simd_rows)
+            for (int k = c; k < g.padded_count(c) && k < stride; ++k) row[k] = i;
+          if (c > m) m = c;
+        },
+        Kokkos::Max<int>(longest));
+    if (longest < stride) break;
     // + 1 spare slot (collect_row); a multiple of 16 entries, so every row starts 64-byte aligned
     // and holds its padding (row_lanes divides 16)
     grid.row_stride = (longest + longest / 8 + 2 + 15) / 16 * 16;

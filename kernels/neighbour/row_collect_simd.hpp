@@ -1,0 +1,74 @@
+// The Verlet rows' build test, 8 candidates at a time with AVX-512 (host CPUs that have it, double
+// precision): the candidates of one contiguous range of the cell-sorted positions are gathered,
+// their minimum-image distances tested against the rows' radius, and the kept indices compressed
+// in order into the row, so a row holds what the scalar loop would put there, in the same order.
+// Elsewhere (GPUs, float, CPUs without AVX-512) GEOSPH_ROW_COLLECT_SIMD is 0 and the scalar loop
+// in CellGrid::collect_row runs alone.
+#pragma once
+
+#include "core/real.hpp"
+
+#if defined(__AVX512F__) && defined(__AVX512VL__) && !defined(__CUDA_ARCH__) && !defined(__HIP_DEVICE_COMPILE__) && \
+    !defined(__SYCL_DEVICE_ONLY__) && !defined(__CUDACC__) && !defined(__HIPCC__)
+#include <immintrin.h>
+
+#include <type_traits>
+#define GEOSPH_ROW_COLLECT_SIMD 1
+#else
+#define GEOSPH_ROW_COLLECT_SIMD 0
+#endif
+
+namespace geosph {
+
+#if GEOSPH_ROW_COLLECT_SIMD
+// Appends the candidates s in [begin, end) of (sorted, xs) that lie within radius2 of xi (minimum
+// image where period[a] > 0) and are not self to out, starting at out[count]; returns the new
+// count. Like the scalar loop, out holds cap + 1 slots, entries past cap are counted but not
+// written. A whole vector of 8 is stored only where it fits within the row's slots (register
+// compress, then one store: a compressing store to memory is microcoded on Zen 4); otherwise
+// the kept lanes are written one by one.
+template <int D>
+inline int collect_range_avx512(const double* xs, const int* sorted, int begin, int end, const double (&xi)[D],
+                                int self, const double (&period)[D], const double (&half)[D], double radius2,
+                                int* out, int count, int cap) {
+  const __m256i lane_offsets = _mm256_mullo_epi32(_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), _mm256_set1_epi32(D));
+  const __m256i self_v = _mm256_set1_epi32(self);
+  const __m512d radius2_v = _mm512_set1_pd(radius2);
+  for (int s = begin; s < end; s += 8) {
+    const int n = end - s < 8 ? end - s : 8;
+    const __mmask8 live = __mmask8((1u << n) - 1u);
+    const __m256i j = _mm256_maskz_loadu_epi32(live, sorted + s);
+    __m512d r2 = _mm512_setzero_pd();
+    for (int a = 0; a < D; ++a) {
+      const __m512d x = _mm512_mask_i32gather_pd(_mm512_setzero_pd(), live, lane_offsets, xs + std::size_t(s) * D + a, 8);
+      __m512d d = _mm512_sub_pd(_mm512_set1_pd(xi[a]), x);
+      if (period[a] > 0.0) {  // the scalar minimum_image: d -= L if d > L/2, else d += L if d < -L/2
+        const __m512d L = _mm512_set1_pd(period[a]);
+        const __mmask8 above = _mm512_cmp_pd_mask(d, _mm512_set1_pd(half[a]), _CMP_GT_OQ);
+        const __mmask8 below = _mm512_cmp_pd_mask(d, _mm512_set1_pd(-half[a]), _CMP_LT_OQ) & __mmask8(~above);
+        d = _mm512_mask_add_pd(_mm512_mask_sub_pd(d, above, d, L), below, d, L);
+      }
+      r2 = a == 0 ? _mm512_mul_pd(d, d) : _mm512_fmadd_pd(d, d, r2);
+    }
+    const __mmask8 keep = _mm512_mask_cmp_pd_mask(live, r2, radius2_v, _CMP_LT_OQ) &
+                          _mm256_mask_cmpneq_epi32_mask(live, j, self_v);
+    const int kept = __builtin_popcount(unsigned(keep));
+    if (count + 8 <= cap + 1) {
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + count), _mm256_maskz_compress_epi32(keep, j));
+    } else {
+      alignas(32) int lanes[8];
+      _mm256_store_si256(reinterpret_cast<__m256i*>(lanes), j);
+      int c = count;
+      for (int l = 0; l < n; ++l)
+        if (keep & (1u << l)) {
+          out[c < cap ? c : cap] = lanes[l];
+          ++c;
+        }
+    }
+    count += kept;
+  }
+  return count;
+}
+#endif
+
+}  // namespace geosph
