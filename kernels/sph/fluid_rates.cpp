@@ -13,7 +13,10 @@ namespace geosph {
 // step at a soil surface. Soil particles are not water: the fluid skips them (coupling/ passes
 // the forces between the phases), and sieve walls, which stop soil only. The pressure gradient the
 // water felt is kept (grad_p): the carriers interpolate it, so both phases see one gradient.
-template <int D, bool Porous>
+// OneFluid = true where the case has one fluid material and no sieve wall (most cases): the
+// neighbour's material, and the two table reads it keys, are then not read (3 of the 16 values
+// the 3D SIMD rows gather a lane).
+template <int D, bool Porous, bool OneFluid>
 struct FluidRates {
   Particles<D> P;
   CellGrid<D> grid;
@@ -41,14 +44,16 @@ struct FluidRates {
   template <bool Masked>
   KOKKOS_FORCEINLINE_FUNCTION void pair(const Self& s, int j, const Vec<D>& r_ij, Real r, bool keep,
                                         Real (&c)[N]) const {
-    const int kind_j = P.kind(j), mat_j = P.mat(j);
+    const int kind_j = P.kind(j), mat_j = OneFluid ? s.mat : P.mat(j);
     const bool wall = kind_j == int(Kind::Wall), fluid = kind_j == int(Kind::Fluid);
     Real F = prm.kernel.dWdr_over_r(r);
-    if constexpr (Masked) {
+    if constexpr (Masked && OneFluid) {
+      F = (keep & (fluid | wall)) ? F : Real(0);
+    } else if constexpr (Masked) {
       // read for every neighbour (the wall table has at least one entry, Simulation sees to it)
       const int sieve = walls(wall ? mat_j : 0).sieve;
       F = (keep & (fluid | (wall & (sieve == 0)))) ? F : Real(0);
-    } else if (!fluid && !(wall && !(prm.sieve_walls && walls(mat_j).sieve))) {
+    } else if (!fluid && !(wall && !(!OneFluid && prm.sieve_walls && walls(mat_j).sieve))) {
       for (int k = 0; k < N; ++k) c[k] = 0;
       return;
     }
@@ -57,7 +62,7 @@ struct FluidRates {
     // continuity uses the wall's own velocity, viscosity the Adami-extrapolated one
     const Vec<D> v_j = load<D>(P.v, j);
     Real d = continuity_term(m_j, s.v - v_j, gradW);
-    const Real c_j = fluids(fluid ? mat_j : s.mat).c0;
+    const Real c_j = OneFluid ? s.f.c0 : fluids(fluid ? mat_j : s.mat).c0;
     Real n_j = 1;
     if constexpr (Porous) {
       const Real porosity_j = P.porosity(j);
@@ -129,9 +134,11 @@ void compute_fluid_rates(const Particles<D>& P, const CellGrid<D>& grid, const F
   // because each particle writes only itself.
   const Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>> range(P.fluid_begin(), P.fluid_end());
   if (P.coupling_fields)
-    Kokkos::parallel_for("geosph::sph::fluid_rates_porous", range, FluidRates<D, true>{P, grid, fluids, walls, prm});
+    Kokkos::parallel_for("geosph::sph::fluid_rates_porous", range, FluidRates<D, true, false>{P, grid, fluids, walls, prm});
+  else if (fluids.extent(0) == 1 && !prm.sieve_walls)
+    Kokkos::parallel_for("geosph::sph::fluid_rates_one_fluid", range, FluidRates<D, false, true>{P, grid, fluids, walls, prm});
   else
-    Kokkos::parallel_for("geosph::sph::fluid_rates", range, FluidRates<D, false>{P, grid, fluids, walls, prm});
+    Kokkos::parallel_for("geosph::sph::fluid_rates", range, FluidRates<D, false, false>{P, grid, fluids, walls, prm});
 }
 
 template void compute_fluid_rates<2>(const Particles<2>&, const CellGrid<2>&, const FluidTable&,

@@ -5,7 +5,8 @@
 // rates by ~1e-2 of it). Cases: the 2D dam break (water, walls), the 2D column collapse (soil,
 // friction walls), the landslide of Viroulet et al. case 1 at 4 mm (soil and water coupled, the
 // gate lifting) and the 3D dam break (a periodic axis; in 3D the rows are summed as SIMD loops
-// over padded rows, cell_grid.hpp, against the cell scan's scalar loop).
+// over padded rows, cell_grid.hpp, against the cell scan's scalar loop), with one fluid material
+// and with two.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -86,6 +87,10 @@ TEST(NeighbourRows, SameRatesAsACellScan) {
   check_case<2>("column_collapse_2d.toml", {});
   check_case<2>("landslide_wave_case1_2d.toml", {"dp=0.004"});
   check_case<3>("dam_break_3d.toml", {"dp=a/14"});
+  // a second (unused) fluid material: the fluid law's general form, which reads each neighbour's
+  // material (one fluid and no sieve wall take the form that does not)
+  check_case<3>("dam_break_3d.toml",
+                {"dp=a/14", "materials.oil.model=\"tait\"", "materials.oil.density=900", "materials.oil.gamma=7"});
 }
 
 }  // namespace
