@@ -1,5 +1,5 @@
 // The Verlet rows' build test, 8 candidates at a time with AVX-512 (host CPUs that have it, double
-// precision): the candidates of one contiguous range of the cell-sorted positions are gathered,
+// precision): the candidates of one contiguous range of the cell-sorted positions are loaded,
 // their minimum-image distances tested against the rows' radius, and the kept indices compressed
 // in order into the row, so a row holds what the scalar loop would put there, in the same order.
 // Elsewhere (GPUs, float, CPUs without AVX-512) GEOSPH_ROW_COLLECT_SIMD is 0 and the scalar loop
@@ -27,21 +27,51 @@ namespace geosph {
 // written. A whole vector of 8 is stored only where it fits within the row's slots (register
 // compress, then one store: a compressing store to memory is microcoded on Zen 4); otherwise
 // the kept lanes are written one by one.
+// Component a of 8 consecutive points stored x, y(, z) per point at p (n of them valid): D
+// contiguous (masked) loads and lane permutes, cheaper than strided gathers.
+template <int D>
+inline void load_components_avx512(const double* p, int n, __m512d (&out)[D]) {
+  __m512d v[D];
+  for (int k = 0; k < D; ++k) {
+    const int valid = n * D - 8 * k;  // elements of this register inside the range
+    const __mmask8 m = valid >= 8 ? __mmask8(0xFF) : valid <= 0 ? __mmask8(0) : __mmask8((1u << valid) - 1u);
+    v[k] = _mm512_maskz_loadu_pd(m, p + 8 * k);
+  }
+  for (int a = 0; a < D; ++a) {
+    // lane l takes element e = D l + a of the concatenated registers
+    alignas(64) long long first[8], second[8];
+    for (int l = 0; l < 8; ++l) {
+      const int e = D * l + a;
+      first[l] = e < 16 ? e : 0;
+      second[l] = e < 16 ? l : 8 + (e - 16);
+    }
+    __m512d t = _mm512_permutex2var_pd(v[0], _mm512_load_si512(first), v[1]);
+    if constexpr (D == 3) t = _mm512_permutex2var_pd(t, _mm512_load_si512(second), v[2]);
+    out[a] = t;
+  }
+}
+
+// Appends the candidates s in [begin, end) of (sorted, xs) that lie within radius2 of xi (minimum
+// image where period[a] > 0) and are not self to out, starting at out[count]; returns the new
+// count. Like the scalar loop, out holds cap + 1 slots, entries past cap are counted but not
+// written. A whole vector of 8 is stored only where it fits within the row's slots (register
+// compress, then one store: a compressing store to memory is microcoded on Zen 4); otherwise
+// the kept lanes are written one by one.
 template <int D>
 inline int collect_range_avx512(const double* xs, const int* sorted, int begin, int end, const double (&xi)[D],
                                 int self, const double (&period)[D], const double (&half)[D], double radius2,
                                 int* out, int count, int cap) {
-  const __m256i lane_offsets = _mm256_mullo_epi32(_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), _mm256_set1_epi32(D));
   const __m256i self_v = _mm256_set1_epi32(self);
   const __m512d radius2_v = _mm512_set1_pd(radius2);
   for (int s = begin; s < end; s += 8) {
     const int n = end - s < 8 ? end - s : 8;
     const __mmask8 live = __mmask8((1u << n) - 1u);
     const __m256i j = _mm256_maskz_loadu_epi32(live, sorted + s);
+    __m512d xc[D];
+    load_components_avx512<D>(xs + std::size_t(s) * D, n, xc);
     __m512d r2 = _mm512_setzero_pd();
     for (int a = 0; a < D; ++a) {
-      const __m512d x = _mm512_mask_i32gather_pd(_mm512_setzero_pd(), live, lane_offsets, xs + std::size_t(s) * D + a, 8);
-      __m512d d = _mm512_sub_pd(_mm512_set1_pd(xi[a]), x);
+      __m512d d = _mm512_sub_pd(_mm512_set1_pd(xi[a]), xc[a]);
       if (period[a] > 0.0) {  // the scalar minimum_image: d -= L if d > L/2, else d += L if d < -L/2
         const __m512d L = _mm512_set1_pd(period[a]);
         const __mmask8 above = _mm512_cmp_pd_mask(d, _mm512_set1_pd(half[a]), _CMP_GT_OQ);
