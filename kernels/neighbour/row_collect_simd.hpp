@@ -1,7 +1,9 @@
 // The Verlet rows' build test, 8 candidates at a time with AVX-512 (host CPUs that have it, double
 // precision): the candidates of one contiguous range of the cell-sorted positions are loaded,
 // their minimum-image distances tested against the rows' radius, and the kept indices compressed
-// in order into the row, so a row holds what the scalar loop would put there, in the same order.
+// in order into the row, so a row holds what the scalar loop would put there, in the same order
+// (a candidate at the rows' radius to the last bit may fall either way; no sum reads it, a pair
+// counts only inside the support).
 // Elsewhere (GPUs, float, CPUs without AVX-512) GEOSPH_ROW_COLLECT_SIMD is 0 and the scalar loop
 // in CellGrid::collect_row runs alone.
 #pragma once
@@ -21,12 +23,6 @@
 namespace geosph {
 
 #if GEOSPH_ROW_COLLECT_SIMD
-// Appends the candidates s in [begin, end) of (sorted, xs) that lie within radius2 of xi (minimum
-// image where period[a] > 0) and are not self to out, starting at out[count]; returns the new
-// count. Like the scalar loop, out holds cap + 1 slots, entries past cap are counted but not
-// written. A whole vector of 8 is stored only where it fits within the row's slots (register
-// compress, then one store: a compressing store to memory is microcoded on Zen 4); otherwise
-// the kept lanes are written one by one.
 // Component a of 8 consecutive points stored x, y(, z) per point at p (n of them valid): D
 // contiguous (masked) loads and lane permutes, cheaper than strided gathers.
 template <int D>
