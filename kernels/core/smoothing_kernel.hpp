@@ -3,8 +3,11 @@
 //    sigma = 10/(7 pi h^2) in 2D, 1/(pi h^3) in 3D;
 //  - Wendland C2 (Wendland 1995; seed 003), W = sigma (1 - q/2)^4 (2q + 1), q = r/h in [0, 2],
 //    sigma = 7/(4 pi h^2) in 2D, 21/(16 pi h^3) in 3D.
-// The choice is data (a uniform branch inside the pair loop), not a template copy of every kernel.
+// The choice is data (SmoothingKernel::type); the hot gathers are launched with it as a template
+// argument (with_kernel_type), the other passes branch on it.
 #pragma once
+#include <type_traits>
+
 #include "core/compat.hpp"
 #include "core/real.hpp"
 
@@ -34,26 +37,32 @@ struct SmoothingKernel {
 
   KOKKOS_INLINE_FUNCTION Real support() const { return Real(2) * h; }
 
-  KOKKOS_FORCEINLINE_FUNCTION Real W(Real r) const {
+  // The kernel of type K (the hot gathers pick K when they are launched, with_kernel_type below:
+  // a masked SIMD loop computes both sides of a runtime choice, the cubic spline's division
+  // included, and the scalar loops are if-converted the same way).
+  template <KernelType K>
+  KOKKOS_FORCEINLINE_FUNCTION Real W_as(Real r) const {
     const Real q = r * inv_h;
-    if (q >= Real(2)) return 0;
-    if (type == KernelType::CubicSpline) {
-      if (q < Real(1)) return sigma * (Real(1) - Real(1.5) * q * q + Real(0.75) * q * q * q);
+    Real v;
+    if constexpr (K == KernelType::CubicSpline) {
       const Real t = Real(2) - q;
-      return sigma * Real(0.25) * t * t * t;
+      v = q < Real(1) ? sigma * (Real(1) - Real(1.5) * q * q + Real(0.75) * q * q * q) : sigma * Real(0.25) * t * t * t;
+    } else {
+      const Real t = Real(1) - Real(0.5) * q;
+      const Real t2 = t * t;
+      v = sigma * t2 * t2 * (Real(2) * q + Real(1));
     }
-    const Real t = Real(1) - Real(0.5) * q;
-    const Real t2 = t * t;
-    return sigma * t2 * t2 * (Real(2) * q + Real(1));
+    return q >= Real(2) ? Real(0) : v;
   }
 
   // dW/dr divided by r, so that grad_i W_ij = (x_i - x_j) * dWdr_over_r(r); finite at r -> 0.
   // Selects, no early returns: the fluid's row loop vectorises through it.
-  KOKKOS_FORCEINLINE_FUNCTION Real dWdr_over_r(Real r) const {
+  template <KernelType K>
+  KOKKOS_FORCEINLINE_FUNCTION Real dWdr_over_r_as(Real r) const {
     const Real q = r * inv_h;
     const Real s = sigma * inv_h * inv_h;
     Real v;
-    if (type == KernelType::CubicSpline) {
+    if constexpr (K == KernelType::CubicSpline) {
       const Real t = Real(2) - q;
       const Real outer = q > Real(0) ? s * Real(-0.75) * t * t / (q > Real(0) ? q : Real(1)) : Real(0);
       v = q < Real(1) ? s * (Real(-3) + Real(2.25) * q) : outer;
@@ -64,6 +73,22 @@ struct SmoothingKernel {
     }
     return q >= Real(2) ? Real(0) : v;
   }
+
+  // The kernel of this->type.
+  KOKKOS_FORCEINLINE_FUNCTION Real W(Real r) const {
+    return type == KernelType::CubicSpline ? W_as<KernelType::CubicSpline>(r) : W_as<KernelType::WendlandC2>(r);
+  }
+  KOKKOS_FORCEINLINE_FUNCTION Real dWdr_over_r(Real r) const {
+    return type == KernelType::CubicSpline ? dWdr_over_r_as<KernelType::CubicSpline>(r)
+                                           : dWdr_over_r_as<KernelType::WendlandC2>(r);
+  }
 };
+
+// Calls f(std::integral_constant<KernelType, t>{}) (host side, where a pass is launched).
+template <class F>
+decltype(auto) with_kernel_type(KernelType t, F&& f) {
+  if (t == KernelType::CubicSpline) return f(std::integral_constant<KernelType, KernelType::CubicSpline>{});
+  return f(std::integral_constant<KernelType, KernelType::WendlandC2>{});
+}
 
 }  // namespace geosph

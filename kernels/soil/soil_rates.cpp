@@ -33,7 +33,7 @@ void compute_artificial_stress(const Particles<D>& P, const SoilTable& soils) {
                        ArtificialStress<D>{P.sigma, P.R, P.rho, P.mat, soils});
 }
 
-template <int D>
+template <int D, KernelType K>
 struct SoilRates {
   Particles<D> P;
   CellGrid<D> grid;
@@ -70,7 +70,7 @@ struct SoilRates {
     grid.for_each_neighbour(x_i, i, [&](int j, const Vec<D>& r_ij, Real r) GEOSPH_INLINE_LAMBDA {
       const int kind_j = P.kind(j);
       if (kind_j == int(Kind::Fluid)) return;
-      const Vec<D> gradW = prm.kernel.dWdr_over_r(r) * r_ij;
+      const Vec<D> gradW = prm.kernel.template dWdr_over_r_as<K>(r) * r_ij;
       const Real m_j = P.m(j);
       const Real V_j = m_j / P.rho(j);
       const Vec<D> v_ij = v_i - load<D>(P.v, j);
@@ -87,7 +87,7 @@ struct SoilRates {
         f += wall_contact_acceleration<D>(prm.dp, s_i.c_p, r_ij, r, v_ij);
         acc_wall += f;
         wall_grad += V_j * gradW;
-        const Real W = prm.kernel.W(r);
+        const Real W = prm.kernel.template W_as<K>(r);
         if (W > wall_W) {
           wall_W = W;
           wall_mat = P.mat(j);
@@ -100,7 +100,7 @@ struct SoilRates {
       Vec<D> f = stress_acceleration<D>(k_sig, sig_i + load_tensor(P.sigma, j), gradW);
       const SymTensor R_j = load_tensor(P.R, j);
       if (tension_i || nonzero<D>(R_j))
-        f += artificial_stress_acceleration<D>(m_j, R_i + R_j, prm.kernel.W(r) / prm.W_dp, s_i.as_n, gradW);
+        f += artificial_stress_acceleration<D>(m_j, R_i + R_j, prm.kernel.template W_as<K>(r) / prm.W_dp, s_i.as_n, gradW);
       f += viscous_acceleration(visc, m_j, s_i.c_p, Real(0.5) * (rho_i + P.rho(j)), v_ij, r_ij, r, gradW);
       acc += f;
       ++soil_neighbours;
@@ -220,9 +220,11 @@ template <int D>
 void compute_soil_rates(const Particles<D>& P, const CellGrid<D>& grid, const SoilTable& soils,
                         const WallTable& walls, const SphParams<D>& prm) {
   if (P.soil_end() <= P.soil_begin()) return;
-  Kokkos::parallel_for("geosph::soil::rates",
-                       Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.soil_begin(), P.soil_end()),
-                       SoilRates<D>{P, grid, soils, walls, prm});
+  with_kernel_type(prm.kernel.type, [&](auto kernel) {
+    Kokkos::parallel_for("geosph::soil::rates",
+                         Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.soil_begin(), P.soil_end()),
+                         SoilRates<D, decltype(kernel)::value>{P, grid, soils, walls, prm});
+  });
 }
 
 template <int D>

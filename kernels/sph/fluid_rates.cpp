@@ -15,8 +15,8 @@ namespace geosph {
 // water felt is kept (grad_p): the carriers interpolate it, so both phases see one gradient.
 // OneFluid = true where the case has one fluid material and no sieve wall (most cases): the
 // neighbour's material, and the two table reads it keys, are then not read (3 of the 16 values
-// the 3D SIMD rows gather a lane).
-template <int D, bool Porous, bool OneFluid>
+// the 3D SIMD rows gather a lane). K: the smoothing kernel's type.
+template <int D, bool Porous, bool OneFluid, KernelType K>
 struct FluidRates {
   Particles<D> P;
   CellGrid<D> grid;
@@ -46,7 +46,7 @@ struct FluidRates {
                                         Real (&c)[N]) const {
     const int kind_j = P.kind(j), mat_j = OneFluid ? s.mat : P.mat(j);
     const bool wall = kind_j == int(Kind::Wall), fluid = kind_j == int(Kind::Fluid);
-    Real F = prm.kernel.dWdr_over_r(r);
+    Real F = prm.kernel.template dWdr_over_r_as<K>(r);
     if constexpr (Masked && OneFluid) {
       F = (keep & (fluid | wall)) ? F : Real(0);
     } else if constexpr (Masked) {
@@ -133,12 +133,16 @@ void compute_fluid_rates(const Particles<D>& P, const CellGrid<D>& grid, const F
   // Dynamic schedule: work per particle varies (free surface, walls); results do not depend on it
   // because each particle writes only itself.
   const Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>> range(P.fluid_begin(), P.fluid_end());
-  if (P.coupling_fields)
-    Kokkos::parallel_for("geosph::sph::fluid_rates_porous", range, FluidRates<D, true, false>{P, grid, fluids, walls, prm});
-  else if (fluids.extent(0) == 1 && !prm.sieve_walls)
-    Kokkos::parallel_for("geosph::sph::fluid_rates_one_fluid", range, FluidRates<D, false, true>{P, grid, fluids, walls, prm});
-  else
-    Kokkos::parallel_for("geosph::sph::fluid_rates", range, FluidRates<D, false, false>{P, grid, fluids, walls, prm});
+  with_kernel_type(prm.kernel.type, [&](auto kernel) {
+    constexpr KernelType K = decltype(kernel)::value;
+    if (P.coupling_fields)
+      Kokkos::parallel_for("geosph::sph::fluid_rates_porous", range, FluidRates<D, true, false, K>{P, grid, fluids, walls, prm});
+    else if (fluids.extent(0) == 1 && !prm.sieve_walls)
+      Kokkos::parallel_for("geosph::sph::fluid_rates_one_fluid", range,
+                           FluidRates<D, false, true, K>{P, grid, fluids, walls, prm});
+    else
+      Kokkos::parallel_for("geosph::sph::fluid_rates", range, FluidRates<D, false, false, K>{P, grid, fluids, walls, prm});
+  });
 }
 
 template void compute_fluid_rates<2>(const Particles<2>&, const CellGrid<2>&, const FluidTable&,
