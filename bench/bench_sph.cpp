@@ -30,7 +30,7 @@ void BM_VerletRows(benchmark::State& state) {
   auto sim = dam_break<D>(int(state.range(0)));
   auto& P = sim->particle_views();
   for (auto _ : state) {
-    build_verlet_rows(sim->grid(), P.x, P.x, P.n);
+    build_verlet_rows(sim->grid(), P.x, P.x, P.n, sim->row_floor());
     Kokkos::fence();
   }
   state.SetItemsProcessed(state.iterations() * P.n);

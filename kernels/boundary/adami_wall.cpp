@@ -21,7 +21,8 @@ struct AdamiWall {
     const Vec<D> v_w = load<D>(P.v, w);
     const WallMaterial wm = walls(P.mat(w));
     // the normals (the wall's own from its wall neighbours, the fluid's or soil's direction) serve
-    // only the slip laws' mirror: a no-slip wall skips its wall neighbours (most of its row)
+    // only the slip laws' mirror: a no-slip wall skips its wall neighbours (its Verlet row, if it
+    // has one, holds none: Simulation::row_floor)
     const bool wall_normal = wm.slip != WallSlip::NoSlip;
     Real sumW = 0, sumPW = 0, sumWs = 0, sumWall = 0;
     Vec<D> sumRhoRW = Vec<D>::zero(), sumRhoRWs = Vec<D>::zero(), sumVW = Vec<D>::zero();

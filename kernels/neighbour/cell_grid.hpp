@@ -15,7 +15,8 @@
 // of that build. A query for such a particle walks its row and tests the distances of the current
 // positions (xl): the rows stay a superset of the neighbours until a particle has moved skin / 2,
 // and the visiting order is that of the build, so a run reproduces it from the build positions
-// (Particles::x_list, kept in snapshots). Cells are then (support + skin) / reach wide.
+// (Particles::x_list, kept in snapshots). Cells are then (support + skin) / reach wide. A row may
+// leave out the particles below a floor (RowFloor: no-slip walls' rows hold no walls).
 #pragma once
 #include <cstddef>
 
@@ -42,6 +43,16 @@
 #endif
 
 namespace geosph {
+
+// Which particles a Verlet row may hold: row i keeps only particles j >= floor(i). Particles
+// [0, end) of a material marked in `lean` (no-slip walls, which read no wall neighbour) leave the
+// block [0, end) (the walls) out of their rows; every other row keeps all. end = 0: no floor.
+struct RowFloor {
+  int end = 0;
+  IntView mat;   // material of each particle
+  IntView lean;  // per material: 1 = its rows leave [0, end) out
+  KOKKOS_INLINE_FUNCTION int operator()(int i) const { return (i < end && lean(mat(i))) ? end : 0; }
+};
 
 template <int D>
 struct CellGrid {
@@ -246,11 +257,11 @@ struct CellGrid {
     filter.flush();
   }
 
-  // The rows' build: the particles other than self within the rows' radius of xi (coincident ones
-  // included), in cell-scan order, written to out[0..min(count, cap)) and counted in full (a count
-  // above cap says the row did not fit). Each candidate is written before the test decides whether
-  // to keep it, so out needs one spare slot after cap.
-  KOKKOS_FORCEINLINE_FUNCTION int collect_row(const Vec<D>& xi, int self, int* out, int cap) const {
+  // The rows' build: the particles j >= lowest other than self within the rows' radius of xi
+  // (coincident ones included), in cell-scan order, written to out[0..min(count, cap)) and counted
+  // in full (a count above cap says the row did not fit). Each candidate is written before the
+  // test decides whether to keep it, so out needs one spare slot after cap.
+  KOKKOS_FORCEINLINE_FUNCTION int collect_row(const Vec<D>& xi, int self, int lowest, int* out, int cap) const {
     int count = 0;
 #if GEOSPH_ROW_COLLECT_SIMD
     if constexpr (std::is_same<Real, double>::value) {
@@ -263,8 +274,8 @@ struct CellGrid {
         half[a] = 0.5 * length[a];
       }
       auto range = [&](int begin, int end) {
-        count = collect_range_avx512<D>(xs.data(), sorted.data(), begin, end, x, self, period, half, list2, out,
-                                        count, cap);
+        count = collect_range_avx512<D>(xs.data(), sorted.data(), begin, end, x, self, lowest, period, half, list2,
+                                        out, count, cap);
       };
       for_each_range(xi, range);
       return count;
@@ -274,7 +285,7 @@ struct CellGrid {
       for (int s = begin; s < end; ++s) {
         const int j = sorted(s);
         const Vec<D> rij = separation(xi, xs, s);
-        const bool keep = (dot(rij, rij) < list2) & (j != self);
+        const bool keep = (dot(rij, rij) < list2) & (j != self) & (j >= lowest);
         out[count < cap ? count : cap] = j;
         count += keep;
       }
@@ -352,9 +363,11 @@ void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n);
 // the rows' distance tests at x_now. One scan of the candidates into rows of a fixed stride; a row
 // longer than the stride widens it (to the longest row + 1/8, rounded up to 16 slots) and the
 // scan runs again (allocation only then). Each row is padded with the particle itself to whole
-// SIMD vectors (padded_count). Deterministic for any thread count.
+// SIMD vectors (padded_count). Row i holds only particles j >= floor(i). Deterministic for any
+// thread count.
 template <int D>
-void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const VectorView<D>& x_now, int n);
+void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const VectorView<D>& x_now, int n,
+                       const RowFloor& floor = RowFloor{});
 
 // Largest squared displacement of particles [0, n) from x_ref (minimum image on periodic axes).
 template <int D>

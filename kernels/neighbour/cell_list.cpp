@@ -90,7 +90,8 @@ void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n) {
 }
 
 template <int D>
-void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const VectorView<D>& x_now, int n) {
+void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const VectorView<D>& x_now, int n,
+                       const RowFloor& floor) {
   grid.rows = 0;  // the build's own cell scans must not walk old rows
   build_cell_list(grid, x_build, n);
   if (int(grid.row_count.extent(0)) < n) grid.row_count = IntView("geosph::row_count", n);
@@ -109,7 +110,7 @@ void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const Ve
         "geosph::neighbour::row_fill", Kokkos::RangePolicy<>(0, n),
         KOKKOS_LAMBDA(int i, int& m) {
           int* row = &nbr(std::size_t(i) * stride);
-          const int c = g.collect_row(load<D>(x_build, i), i, row, stride - 1);
+          const int c = g.collect_row(load<D>(x_build, i), i, floor(i), row, stride - 1);
           count(i) = c;
           // the SIMD loop runs whole vectors: pad the row with the particle itself (never kept)
           if (CellGrid<D>::simd_rows)
@@ -145,8 +146,8 @@ Real max_displacement2(const CellGrid<D>& grid, const VectorView<D>& x, const Ve
 
 template CellGrid<2> make_cell_grid<2>(const double*, const double*, const bool*, double, double);
 template CellGrid<3> make_cell_grid<3>(const double*, const double*, const bool*, double, double);
-template void build_verlet_rows<2>(CellGrid<2>&, const VectorView<2>&, const VectorView<2>&, int);
-template void build_verlet_rows<3>(CellGrid<3>&, const VectorView<3>&, const VectorView<3>&, int);
+template void build_verlet_rows<2>(CellGrid<2>&, const VectorView<2>&, const VectorView<2>&, int, const RowFloor&);
+template void build_verlet_rows<3>(CellGrid<3>&, const VectorView<3>&, const VectorView<3>&, int, const RowFloor&);
 template Real max_displacement2<2>(const CellGrid<2>&, const VectorView<2>&, const VectorView<2>&, int);
 template Real max_displacement2<3>(const CellGrid<3>&, const VectorView<3>&, const VectorView<3>&, int);
 template void build_cell_list<2>(CellGrid<2>&, const VectorView<2>&, int);

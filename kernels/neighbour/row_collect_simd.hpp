@@ -48,16 +48,16 @@ inline void load_components_avx512(const double* p, int n, __m512d (&out)[D]) {
 }
 
 // Appends the candidates s in [begin, end) of (sorted, xs) that lie within radius2 of xi (minimum
-// image where period[a] > 0) and are not self to out, starting at out[count]; returns the new
+// image where period[a] > 0), are not self and not below lowest to out, starting at out[count]; returns the new
 // count. Like the scalar loop, out holds cap + 1 slots, entries past cap are counted but not
 // written. A whole vector of 8 is stored only where it fits within the row's slots (register
 // compress, then one store: a compressing store to memory is microcoded on Zen 4); otherwise
 // the kept lanes are written one by one.
 template <int D>
 inline int collect_range_avx512(const double* xs, const int* sorted, int begin, int end, const double (&xi)[D],
-                                int self, const double (&period)[D], const double (&half)[D], double radius2,
+                                int self, int lowest, const double (&period)[D], const double (&half)[D], double radius2,
                                 int* out, int count, int cap) {
-  const __m256i self_v = _mm256_set1_epi32(self);
+  const __m256i self_v = _mm256_set1_epi32(self), lowest_v = _mm256_set1_epi32(lowest);
   const __m512d radius2_v = _mm512_set1_pd(radius2);
   for (int s = begin; s < end; s += 8) {
     const int n = end - s < 8 ? end - s : 8;
@@ -77,7 +77,7 @@ inline int collect_range_avx512(const double* xs, const int* sorted, int begin, 
       r2 = a == 0 ? _mm512_mul_pd(d, d) : _mm512_fmadd_pd(d, d, r2);
     }
     const __mmask8 keep = _mm512_mask_cmp_pd_mask(live, r2, radius2_v, _CMP_LT_OQ) &
-                          _mm256_mask_cmpneq_epi32_mask(live, j, self_v);
+                          _mm256_mask_cmpneq_epi32_mask(live, j, self_v) & _mm256_mask_cmpge_epi32_mask(live, j, lowest_v);
     const int kept = __builtin_popcount(unsigned(keep));
     if (count + 8 <= cap + 1) {
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + count), _mm256_maskz_compress_epi32(keep, j));

@@ -116,6 +116,10 @@ Simulation<D>::Simulation(const Case& c) : case_(c) {
     prm_.sieve_walls = prm_.sieve_walls || w.sieve;
   }
   Kokkos::deep_copy(walls_, wh);
+  lean_walls_ = IntView("geosph::lean_walls", walls_.extent(0));
+  auto lh = Kokkos::create_mirror_view(lean_walls_);
+  for (std::size_t k = 0; k < lh.extent(0); ++k) lh(k) = wh(k).slip == WallSlip::NoSlip ? 1 : 0;
+  Kokkos::deep_copy(lean_walls_, lh);
   motions_ = MotionTable("geosph::motions", c.motions.size());
   auto mh = Kokkos::create_mirror_view(motions_);
   for (std::size_t k = 0; k < c.motions.size(); ++k) mh(k) = wall_motion_from_case(c.motions[k]);
@@ -456,7 +460,7 @@ void Simulation<D>::update_neighbours() {
   }
   if (rows_stale_ || grid_.rows != P_.n || rows_outrun()) {
     Kokkos::deep_copy(P_.x_list, P_.x);
-    build_verlet_rows(grid_, P_.x_list, P_.x, P_.n);
+    build_verlet_rows(grid_, P_.x_list, P_.x, P_.n, row_floor());
     rows_stale_ = false;
     ++row_builds_;
   }
@@ -869,7 +873,7 @@ void Simulation<D>::restore(const SnapshotData& s) {
   if (skin_ > 0) {
     const Real half = Real(0.5 * skin_);
     if (max_displacement2(grid_, P_.x, P_.x_list, P_.n) < half * half) {
-      build_verlet_rows(grid_, P_.x_list, P_.x, P_.n);
+      build_verlet_rows(grid_, P_.x_list, P_.x, P_.n, row_floor());
       rows_stale_ = false;
     }
     update_neighbours();

@@ -79,6 +79,8 @@ class Simulation {
   }
   Particles<D>& particle_views() { return P_; }
   CellGrid<D>& grid() { return grid_; }
+  // What the Verlet rows leave out: no-slip walls' rows hold no walls (the Adami pass reads none).
+  RowFloor row_floor() const { return RowFloor{P_.n_wall, P_.mat, lean_walls_}; }
   const SphParams<D>& sph_params() const { return prm_; }
   const FluidTable& fluid_table() const { return fluids_; }
   const WallTable& wall_table() const { return walls_; }
@@ -126,6 +128,7 @@ class Simulation {
   CouplingParams<D> cp_;
   FluidTable fluids_;
   WallTable walls_;
+  IntView lean_walls_;   // per wall material: 1 where its rows leave walls out (no-slip)
   SoilTable soils_;
   MotionTable motions_;  // prescribed wall motions (boundary/wall_motion.hpp)
   SphParams<D> prm_;

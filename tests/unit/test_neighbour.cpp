@@ -38,7 +38,10 @@ namespace {
 // 0.499 skin (the rebuild criterion is half the skin) and the queries must still find exactly
 // the neighbours at the moved positions, in the build's visiting order.
 template <int D>
-void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned seed, double skin = 0) {
+// lean: the rows get a floor (RowFloor): particles [0, n / 3) of material 0 (the even ones) leave
+// [0, n / 3) out of their rows, the odd ones (material 1) and the rest keep all.
+void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned seed, double skin = 0,
+                               bool lean = false) {
   const int n = D == 2 ? 1500 : 2500;
   const double support = 0.1;
   double lo[D], hi[D];
@@ -76,8 +79,21 @@ void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned 
   }
   Kokkos::deep_copy(x, xh);
   Kokkos::deep_copy(x_build, bh);
+  RowFloor floor;
+  if (lean) {
+    floor.end = n / 3;
+    floor.mat = IntView("mat", n);
+    floor.lean = IntView("lean", 2);
+    auto mh = Kokkos::create_mirror_view(floor.mat);
+    for (int i = 0; i < n; ++i) mh(i) = i % 2;
+    Kokkos::deep_copy(floor.mat, mh);
+    auto fh = Kokkos::create_mirror_view(floor.lean);
+    fh(0) = 1;
+    fh(1) = 0;
+    Kokkos::deep_copy(floor.lean, fh);
+  }
   if (skin > 0) {
-    build_verlet_rows(g, x_build, x, n);
+    build_verlet_rows(g, x_build, x, n, floor);
     ASSERT_EQ(g.rows, n);
   } else {
     build_cell_list(g, x, n);
@@ -95,6 +111,7 @@ void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned 
     std::vector<int> expect;
     for (int j = 0; j < n; ++j) {
       if (j == i) continue;
+      if (lean && i < n / 3 && i % 2 == 0 && j < n / 3) continue;
       double r2 = 0;
       for (int a = 0; a < D; ++a) {
         double d = double(xh(i, a)) - double(xh(j, a));
@@ -138,6 +155,9 @@ TEST(Neighbour, MatchesBruteForce3DPeriodicAll) { check_against_brute_force<3>(f
 TEST(Neighbour, VerletRowsAfterHalfSkin2D) { check_against_brute_force<2>(false, false, 6, 0.02); }
 TEST(Neighbour, VerletRowsAfterHalfSkin2DPeriodicAll) { check_against_brute_force<2>(false, true, 7, 0.02); }
 TEST(Neighbour, VerletRowsAfterHalfSkin3DPeriodicAll) { check_against_brute_force<3>(false, true, 8, 0.02); }
+// rows with a floor hold exactly the neighbours at or above it (no-slip walls' rows hold no walls)
+TEST(Neighbour, VerletRowsWithFloor2D) { check_against_brute_force<2>(false, false, 9, 0.02, true); }
+TEST(Neighbour, VerletRowsWithFloor3DPeriodicAll) { check_against_brute_force<3>(false, true, 10, 0.02, true); }
 
 // The rebuild criterion measures displacements through periodic boundaries by the minimum image.
 TEST(Neighbour, DisplacementIsMinimumImage) {
