@@ -1,5 +1,7 @@
 #include "diagnostics/probes.hpp"
 
+#include "diagnostics/thickness_front.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -163,86 +165,64 @@ KOKKOS_INLINE_FUNCTION void for_each_in_columns(const CellGrid<D>& g, int axis, 
 
 }  // namespace probe_detail
 
-// Exact per particle (the soil volume within +-window/2 of it), evaluated only where it can
-// decide the answer: the soil volume of every cell column along the axis gives, for a particle in
-// column c, a lower bound (the columns inside every window of c's particles) and an upper bound
-// (the columns any of their windows touches). The last column whose lower bound suffices holds
-// particles that all pass; only columns beyond it with a sufficient upper bound (the few around
-// the front) are evaluated particle by particle. Work: O(particles + cells) plus the front's
-// columns, where evaluating every particle would be O(particles x rows).
+// The node volumes and thicknesses (thickness_front.hpp) node by node, each node gathering from
+// the cell columns within delta of it; then the furthest particle that passes, the next one
+// beyond it, and the interpolation between them on the host. A few thousand nodes at most, off
+// the hot path like every probe.
 template <int D>
 Real deposit_front(const Particles<D>& P, const CellGrid<D>& grid, int axis, Real min_thickness, Real window,
                    Real across) {
+  namespace tf = thickness_front;
   const Real none = -std::numeric_limits<Real>::infinity();
   if (P.soil_end() <= P.soil_begin()) return none;
   const Particles<D> Pc = P;
   const CellGrid<D> g = grid;
-  const int ncol = g.nc[axis];
-  const Real half = Real(0.5) * window, need = min_thickness * window * across;
-
-  Kokkos::View<double*> column_volume("geosph::diagnostics::column_volume", ncol);
+  const double delta = double(window) / tf::nodes_per_window;
+  const double lo = double(g.lo[axis]), hi = lo + double(g.nc[axis]) / double(g.inv_cell[axis]);
+  const long first = long(std::floor(lo / delta)) - 1, count = long(std::ceil(hi / delta)) + 2 - first;
+  const double need = double(min_thickness) * double(window) * double(across);
+  Kokkos::View<double*> node_volume("geosph::diagnostics::node_volume", count);
+  Kokkos::View<double*> node_thickness("geosph::diagnostics::node_thickness", count);
   Kokkos::parallel_for(
-      "geosph::diagnostics::column_volume", Kokkos::RangePolicy<>(0, ncol), KOKKOS_LAMBDA(int c) {
-        double v = 0;
-        probe_detail::for_each_in_columns(g, axis, c, c, [&](int s) {
-          const int j = g.sorted(s);
-          if (Pc.kind(j) == int(Kind::Soil)) v += double(Pc.m(j) / Pc.rho(j));
-        });
-        column_volume(c) = v;
-      });
-  const auto vol = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), column_volume);
-
-  // Host: bounds per column (cell edges with a margin of 1e-6 cell against rounding).
-  const double cell = 1.0 / double(g.inv_cell[axis]), lo0 = double(g.lo[axis]), eps = 1e-6 * cell;
-  Kokkos::View<double*, Kokkos::HostSpace> prefix("geosph::diagnostics::column_prefix", ncol + 1);
-  for (int c = 0; c < ncol; ++c) prefix(c + 1) = prefix(c) + vol(c);
-  auto sum = [&](int a, int b) { return b < a ? 0.0 : prefix(b + 1) - prefix(a); };  // columns a..b
-  auto clamp = [&](long k) { return int(k < 0 ? 0 : (k >= ncol ? ncol - 1 : k)); };
-  int sure = -1;
-  const IntView flag("geosph::diagnostics::front_candidate", ncol);
-  auto candidate = Kokkos::create_mirror_view(flag);
-  for (int c = 0; c < ncol; ++c) {
-    const double lo = lo0 + c * cell, hi = lo + cell;
-    // inside every window [x - half, x + half], x in [lo, hi): columns within [hi - half, lo + half]
-    const int in_lo = int(std::ceil((hi - half + eps - lo0) / cell));
-    const int in_hi = int(std::floor((lo + half - eps - lo0) / cell)) - 1;
-    // (the end columns hold whatever lies beyond the grid: never counted as inside a window)
-    const double lower = (c == 0 || c == ncol - 1) ? 0.0 : sum(std::max(in_lo, 1), std::min(in_hi, ncol - 2));
-    // touched by some window: columns meeting [lo - half, hi + half]
-    const int out_lo = clamp(long(std::floor((lo - half - eps - lo0) / cell)));
-    const int out_hi = clamp(long(std::floor((hi + half + eps - lo0) / cell)));
-    const double upper = sum(out_lo, out_hi);
-    if (vol(c) > 0 && lower >= double(need) * (1 + 1e-12)) sure = c;
-    candidate(c) = (vol(c) > 0 && upper >= double(need) * (1 - 1e-12)) ? 1 : 0;
-  }
-  for (int c = 0; c <= sure; ++c) candidate(c) = 0;
-  if (sure >= 0) candidate(sure) = 2;  // every particle of it passes
-  Kokkos::deep_copy(flag, candidate);
-
-  Real best = none;
-  Kokkos::parallel_reduce(
-      "geosph::diagnostics::deposit_front", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
-      KOKKOS_LAMBDA(int i, Real& m) {
-        const Real xa = Pc.x(i, axis);
-        if (!(xa > m)) return;
-        auto col = [&](Real x) {  // clamped, not wrapped: the window ends at the domain
-          int k = int(math::floor((x - g.lo[axis]) * g.inv_cell[axis]));
-          return k < 0 ? 0 : (k >= g.nc[axis] ? g.nc[axis] - 1 : k);
+      "geosph::diagnostics::node_volume", Kokkos::RangePolicy<>(0, count), KOKKOS_LAMBDA(long k) {
+        const double xn = double(first + k) * delta;
+        auto col = [&](double x) {  // clamped, not wrapped: the nodes end at the domain
+          const int c = int(math::floor((x - double(g.lo[axis])) * double(g.inv_cell[axis])));
+          return c < 0 ? 0 : (c >= g.nc[axis] ? g.nc[axis] - 1 : c);
         };
-        const int f = flag(col(xa));
-        if (f == 0) return;
-        if (f == 2) { m = xa; return; }
-        Real volume = 0;
-        probe_detail::for_each_in_columns(g, axis, col(xa - half), col(xa + half), [&](int s) {
+        double v = 0;
+        probe_detail::for_each_in_columns(g, axis, col(xn - delta), col(xn + delta), [&](int s) {
           const int j = g.sorted(s);
-          const Real d = g.xs(s, axis) - xa;
-          if (Pc.kind(j) == int(Kind::Soil) && d <= half && -d <= half) volume += Pc.m(j) / Pc.rho(j);
+          if (Pc.kind(j) == int(Kind::Soil))
+            v += double(Pc.m(j) / Pc.rho(j)) * tf::node_share(double(Pc.x(j, axis)), xn, delta);
         });
-        if (volume >= need) m = xa;
+        node_volume(k) = v;
+      });
+  Kokkos::parallel_for(
+      "geosph::diagnostics::node_thickness", Kokkos::RangePolicy<>(0, count),
+      KOKKOS_LAMBDA(long k) { node_thickness(k) = tf::node_thickness(node_volume.data(), count, k); });
+  const int b0 = P.soil_begin(), b1 = P.soil_end();
+  Real xa = none;
+  Kokkos::parallel_reduce(
+      "geosph::diagnostics::front_last_passing", Kokkos::RangePolicy<>(b0, b1),
+      KOKKOS_LAMBDA(int i, Real& m) {
+        const Real x = Pc.x(i, axis);
+        if (x > m && tf::at(node_thickness.data(), first, count, delta, double(x)) >= need) m = x;
       },
-      Kokkos::Max<Real>(best));
-  // (the reducer starts from the lowest finite value, not -inf)
-  return best > -std::numeric_limits<Real>::max() ? best : none;
+      Kokkos::Max<Real>(xa));
+  if (!(xa > -std::numeric_limits<Real>::max())) return none;  // (the reducer starts from the lowest finite value)
+  Real xb = std::numeric_limits<Real>::max();
+  Kokkos::parallel_reduce(
+      "geosph::diagnostics::front_next_beyond", Kokkos::RangePolicy<>(b0, b1),
+      KOKKOS_LAMBDA(int i, Real& m) {
+        const Real x = Pc.x(i, axis);
+        if (x > xa && x < m) m = x;
+      },
+      Kokkos::Min<Real>(xb));
+  if (!(xb < std::numeric_limits<Real>::max())) xb = xa;
+  const auto T = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), node_thickness);
+  auto t = [&](Real x) { return tf::at(T.data(), first, count, delta, double(x)); };
+  return Real(tf::between(double(xa), t(xa), double(xb), t(xb), need));
 }
 
 template <int D>

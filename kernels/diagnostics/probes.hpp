@@ -31,12 +31,13 @@ Real max_coordinate_bulk(const Particles<D>& P, const CellGrid<D>& grid, const S
                          int axis, Real min_fill);
 
 // Front of the soil deposit along `axis` (a horizontal axis) at a thickness measured in metres:
-// the largest coordinate of a soil particle around which the deposit is at least `min_thickness`
-// thick, the thickness being the soil volume sum m / rho of the particles within +-window / 2
-// along the axis, divided by the window and by `across` (1 in 2D: per unit depth; in 3D the
-// soil's width across the flow). A length, not a count of particles, so the front converges with
-// dp where the `min_fill` front (about two particle rows thick) walks out along a thin tail.
-// -inf where the deposit is nowhere that thick. The window is not wrapped on a periodic axis.
+// where the deposit's thickness falls through `min_thickness` for the last time within the soil,
+// the thickness being the soil volume sum m / rho averaged along the axis with triangular weights
+// of half-height width `window`, divided by `across` (1 in 2D: per unit depth; in 3D the soil's
+// width across the flow); diagnostics/thickness_front.hpp has the definition. A length, not a count of particles, so the
+// front converges with dp where the `min_fill` front (about two particle rows thick) walks out
+// along a thin tail, and it moves continuously with the particles. -inf where the deposit is
+// nowhere that thick. The average is not wrapped on a periodic axis.
 template <int D>
 Real deposit_front(const Particles<D>& P, const CellGrid<D>& grid, int axis, Real min_thickness, Real window,
                    Real across);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/particles.hpp"
+#include "diagnostics/thickness_front.hpp"
 
 namespace geosph {
 
@@ -26,28 +27,36 @@ double initial_extent(const SnapshotData& s, int a, double dp) {
   return hi >= lo ? hi - lo + dp : 0;
 }
 
-// Deposit fronts: for each soil particle, the deposit's thickness in a window of width w centred
-// on it (soil volume in the window / (w x across)); the front at thickness t is the largest x of
-// a particle where that is >= t.
+// Deposit fronts at each fraction of H over a window of H / 10: the `front` probe's measure
+// (diagnostics/thickness_front.hpp), its node volumes summed here particle by particle.
 void deposit_fronts(const SnapshotData& s, double across, SoilReport& r) {
-  std::vector<std::pair<double, double>> xv;  // (x, volume)
+  namespace tf = thickness_front;
+  if (!(r.initial_height > 0) || !(across > 0)) return;
+  const double w = 0.1 * r.initial_height, delta = w / tf::nodes_per_window;
+  std::vector<std::pair<double, double>> xv;  // (x, volume) of the soil
   for (std::size_t i = 0; i < s.size(); ++i)
     if (s.kind()[i] == int(Kind::Soil)) xv.push_back({s.x()[3 * i], double(s.m()[i]) / s.rho()[i]});
-  if (xv.empty() || !(r.initial_height > 0) || !(across > 0)) return;
+  if (xv.empty()) return;
   std::sort(xv.begin(), xv.end());
-  std::vector<double> x(xv.size()), cum(xv.size() + 1, 0.0);
-  for (std::size_t k = 0; k < xv.size(); ++k) {
-    x[k] = xv[k].first;
-    cum[k + 1] = cum[k] + xv[k].second;
+  const long first = long(std::floor(xv.front().first / delta)) - 1;
+  const long count = long(std::floor(xv.back().first / delta)) + 2 - first;
+  std::vector<double> B(std::size_t(count), 0.0), T(std::size_t(count), 0.0);
+  for (const auto& [x, v] : xv) {
+    const long n = long(std::floor(x / delta));
+    for (long k = n; k <= n + 1; ++k) B[std::size_t(k - first)] += v * tf::node_share(x, double(k) * delta, delta);
   }
-  const double w = 0.1 * r.initial_height;
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    const auto lo = std::lower_bound(x.begin(), x.end(), x[k] - 0.5 * w) - x.begin();
-    const auto hi = std::upper_bound(x.begin(), x.end(), x[k] + 0.5 * w) - x.begin();
-    const double thickness = (cum[hi] - cum[lo]) / (w * across);
-    for (int f = 0; f < SoilReport::fronts; ++f)
-      if (thickness >= SoilReport::deposit_fractions[f] * r.initial_height)
-        r.deposit_front[f] = std::max(r.deposit_front[f], x[k]);
+  for (long k = 0; k < count; ++k) T[std::size_t(k)] = tf::node_thickness(B.data(), count, k);
+  auto t = [&](double x) { return tf::at(T.data(), first, count, delta, x); };
+  for (int f = 0; f < SoilReport::fronts; ++f) {
+    const double need = SoilReport::deposit_fractions[f] * r.initial_height * w * across;
+    std::size_t a = xv.size();  // the furthest particle that passes
+    while (a > 0 && !(t(xv[a - 1].first) >= need)) --a;
+    if (a == 0) continue;  // -1: nowhere that thick
+    const double xa = xv[a - 1].first;
+    std::size_t b = a;  // the next one beyond it (particles at xa itself are not beyond)
+    while (b < xv.size() && !(xv[b].first > xa)) ++b;
+    const double xb = b < xv.size() ? xv[b].first : xa;
+    r.deposit_front[f] = tf::between(xa, t(xa), xb, t(xb), need);
   }
 }
 

@@ -2,8 +2,9 @@
 //  - the free-surface profile of the soil, one row per column of width dp: profile.csv, with the
 //    deposit's thickness there (soil volume per unit floor length, per unit depth: sum m / rho
 //    over the column / dp; in 3D also divided by the soil's initial extent across the flow);
-//  - the deposit front at thicknesses of 1, 5 and 10 % of the soil's initial height H0: the
-//    largest x (axis 0) where the thickness, averaged over a window of H0 / 10, is at least that.
+//  - the deposit front at thicknesses of 1, 5 and 10 % of the soil's initial height H0: where
+//    the thickness, averaged along x (axis 0) over H0 / 10, falls through that for the last time
+//    within the soil (diagnostics/thickness_front.hpp, the `front` probe's measure).
 //    A front measured in metres converges with dp; the largest x of particles whose kernel is
 //    well filled (the `front` probe with min_fill) is a thickness of about two particle rows,
 //    so on a deposit that ends in a thin tail it moves out as dp shrinks (docs/validation/soil.md);

@@ -7,8 +7,10 @@
 //    the thinning layer behind it only pushes it on) and at least g (mu - K_a |dh/dx|), the
 //    depth-averaged (Savage & Hutter 1989) bound with K_a = (1 - sin phi) / (1 + sin phi) = 0.49
 //    and the front's surface slope |dh/dx| <= 0.2 (the final deposit, profile.csv): 0.72 mu g.
-//    Measured 0.89 mu g (3.14 against 3.53 m/s^2). The phi = 30 block below is not asserted so: it
-//    spreads only 0.13 m, its front is the collapsing flank (0.66 mu g).
+//    The furthest particle is one particle, and a change of the CFL number in its 7th digit moves
+//    its deceleration by up to 10 %: measured 0.88 / 0.91 / 0.98 mu g over three such runs, the
+//    median gated. The phi = 30 block below is not asserted so: it spreads only 0.13 m, its front
+//    is the collapsing flank (0.66 mu g).
 //  - The first failure surface (the edge of the soil that has moved less than 2 % of H at the
 //    first snapshot, t = 0.05 s, fitted in the reference configuration) lies at Arthur et al.
 //    (1977)'s shear-band angle for non-associated plane-strain flow, 45 + (phi + psi) / 4 = 49.95
@@ -17,8 +19,9 @@
 //    50.3 deg (50.3-51.9 over L/dp = 20-120); with phi = 30, 52.9 against 52.5 deg. (With psi > 0
 //    the soil dilates, its displacement no longer marks the failure surface, so it is not checked.)
 //  - Runout: the `runout` probe is the deposit's front where it is at least 5 % of H thick (soil
-//    volume over a window of H / 10): a length, so it converges with dp (0.430 / 0.429 / 0.437 m
-//    at L/dp = 40 / 80 / 120). Bui's aluminium-bar set (phi = 19.8 deg) lands +34 % beyond Lube et
+//    volume averaged over H / 10 with triangular weights, interpolated: it moves continuously
+//    with the particles): a length, so it converges with dp (0.427 / 0.432 / 0.437 m at
+//    L/dp = 40 / 80 / 120). Bui's aluminium-bar set (phi = 19.8 deg) lands +34 % beyond Lube et
 //    al. (2005)'s planar law L_inf = L (1 + 1.2 a) = 0.32 m, which was fitted to grains of phi about
 //    30-35 deg; a Coulomb material's spreading scales about as 1 / tan(phi). The 25 % is
 //    asserted on the Lube-range block (phi = 30, below); Bui's runout is printed, not gated.
@@ -28,8 +31,10 @@
 //    (soil/wall_contact.hpp).
 //  - The deposit converges with spacing: its thickness profile at L/dp = 40 differs from the one at
 //    L/dp = 80 by less than from the one at 20, and by less than 10 % of the soil's area; the
-//    deposit front 10 % of H thick moves by less than 8 % from L/dp = 40 to 80 (0.379 -> 0.390 m;
-//    0.388 m at L/dp = 120), the `runout` probe by less than 5 % (0.430 -> 0.429 m).
+//    deposit front 10 % of H thick moves by less than 8 % from L/dp = 40 to 80 (0.370 -> 0.388 m;
+//    0.385 m at L/dp = 120), the `runout` probe by less than 5 % (0.427 -> 0.432 m; 0.427 /
+//    0.429 / 0.430 m at L/dp = 40 over three runs whose CFL differs in its 7th digit, where a
+//    front counted in whole particles read 0.408 / 0.410 / 0.421 m).
 //  - Dilatancy: psi = 0 keeps the soil area within 3 %; psi = phi makes it grow by more than 5 %.
 #include <gtest/gtest.h>
 
@@ -73,6 +78,7 @@ double peak_of(const RunResult& r, int col) {
 
 const double lube = 0.2 * (1 + 1.2 * 0.5);  // L_i (1 + 1.2 a), a = H / L = 0.5
 const double deg = 3.14159265358979323846 / 180;
+const char* perturbed_cfl[2] = {"sph.cfl=0.2499999", "sph.cfl=0.2500001"};
 
 // Arthur et al. (1977): the shear band of a non-associated material in plane strain, from the
 // horizontal (degrees).
@@ -127,7 +133,18 @@ TEST(SoilCollapse, FrictionStopsTheFrontFailureSurfaceRestAndConstantVolume) {
   const RunResult r = run_soil_case("column_collapse_2d.toml", {"dp=width/40"}, "soil_collapse", &out);
   const int ke = column(r, "kinetic_energy"), run = column(r, "runout"), area = column(r, "area");
   const double peak = peak_of(r, ke), phi = 19.8, mu_g = std::tan(phi * deg) * 9.81;
-  const double decel = front_deceleration(r, column(r, "runout_any"));
+  // The furthest particle is one particle: a change of the CFL number in its 7th digit moves its
+  // deceleration by up to 10 % (0.88 / 0.91 / 0.98 mu g), so the gate takes the median of three.
+  double dk[3] = {front_deceleration(r, column(r, "runout_any")), 0, 0};
+  for (int m = 0; m < 2; ++m) {
+    const RunResult p = run_soil_case("column_collapse_2d.toml", {"dp=width/40", perturbed_cfl[m]},
+                                      "soil_collapse_cfl" + std::to_string(m));
+    dk[1 + m] = front_deceleration(p, column(p, "runout_any"));
+  }
+  std::sort(dk, dk + 3);
+  const double decel = dk[1];
+  std::printf("collapse: front deceleration %.3f / %.3f / %.3f mu g with cfl 0.25 -+ 1e-7\n", dk[0] / mu_g,
+              dk[1] / mu_g, dk[2] / mu_g);
   const double ka = (1 - std::sin(phi * deg)) / (1 + std::sin(phi * deg));
   const double decel_min = 9.81 * (std::tan(phi * deg) - ka * 0.2);
   const auto& last = r.probes.back();
@@ -191,23 +208,6 @@ TEST(SoilCollapse, DepositConvergesWithSpacing) {
     area[k] = deposit_area(out, 0.2 / spacings[k]);
     front10[k] = r.deposit_front[2];
     runout[k] = r.probes.back()[column(r, "runout")];
-    if (spacings[k] == 40) {
-      // At L/dp = 40 one particle row is 5 % of H thick, the runout probe's threshold: whether the
-      // front's single row counts is a coin toss, and a change of the CFL number in its 7th digit
-      // moves this front by +-2.5 % (0.410 / 0.421 / 0.431 m; at L/dp = 80 +-0.5 %). The median of
-      // three such runs is the value the gate compares.
-      double rk[3] = {runout[k], 0, 0};
-      const char* cfl[2] = {"sph.cfl=0.2499999", "sph.cfl=0.2500001"};
-      for (int m = 0; m < 2; ++m) {
-        const RunResult p = run_soil_case("column_collapse_2d.toml", {"dp=width/" + n, cfl[m]},
-                                          "soil_collapse_" + n + "_cfl" + std::to_string(m));
-        rk[1 + m] = p.probes.back()[column(p, "runout")];
-      }
-      std::sort(rk, rk + 3);
-      std::printf("collapse, L/dp = 40: runout %.3f / %.3f / %.3f m with cfl 0.25 -+ 1e-7, median %.3f m\n",
-                  rk[0], rk[1], rk[2], rk[1]);
-      runout[k] = rk[1];
-    }
     std::printf("collapse, L/dp = %d: deposit front at 1 / 5 / 10 %% of H thick %.3f / %.3f / %.3f m "
                 "(Lube %.3f m), probe runout %.3f m\n", spacings[k], r.deposit_front[0], r.deposit_front[1],
                 r.deposit_front[2], lube, runout[k]);
@@ -224,7 +224,7 @@ TEST(SoilCollapse, DepositConvergesWithSpacing) {
 // The criterion 5 (runout within 25 % of Lube's law at the case's aspect ratio; at rest;
 // first failure surface at Arthur's angle; profile.csv written) on Bui's block with a friction angle in the range of
 // Lube's grains: phi = 30 deg, the floor as rough (mu = tan 30). Measured at this spacing: runout
-// +2.6 %, every soil particle (runout_any) within +3.2 %, KE 3.5e-8 of its peak; docs/validation/soil.md has
+// +2.7 %, every soil particle (runout_any) within +3.2 %, KE 3.3e-8 of its peak; docs/validation/soil.md has
 // L/dp = 80 and 120.
 TEST(SoilCollapse, LubeRangeFrictionAngleFollowsLubesLaw) {
   std::string out;
@@ -251,9 +251,9 @@ TEST(SoilCollapse, LubeRangeFrictionAngleFollowsLubesLaw) {
 // stress, a periodic axis) against plane strain: cases/column_collapse_3d.toml is the same block as
 // a slab periodic across its depth (8 dp), so at the same spacing and kernel (Wendland C2, the 3D
 // case's) its deposit should be the 2D one up to discretisation. At L/dp = 20 (the 3D run costs
-// ~30 s): runout +4.7 %, height -0.6 %, thickness profiles 14.7 % of the area apart, about what the
-// 2D profile itself changes from L/dp = 20 to 40 (14 % with the cubic spline); gates 8 %, 3 % and
-// 20 %. The 3D deposit's kinetic energy ends at 2.2e-7 of its peak (after stopping it creeps at
+// ~15 s): runout +4.4 %, height -0.6 %, thickness profiles 11.3 % of the area apart, less than the
+// 2D profile itself changes from L/dp = 20 to 40 (14.6 % with the cubic spline); gates 8 %, 3 % and
+// 20 %. The 3D deposit's kinetic energy ends at 1.8e-6 of its peak (after stopping it creeps at
 // 1e-7 to 3e-6 where 2D reaches 1e-9): gate 1e-5.
 TEST(SoilCollapse, PeriodicSlabIn3DMatchesPlaneStrain) {
   std::string out2, out3;
