@@ -52,9 +52,10 @@ KOKKOS_INLINE_FUNCTION Real plastic_multiplier(const SymTensor& s, const SymTens
   return lambda > Real(0) ? lambda : Real(0);
 }
 
-KOKKOS_INLINE_FUNCTION SymTensor jaumann_stress_rate(const SymTensor& s, const VelocityGradient& grad,
-                                                     const ElasticModuli& el,
-                                                     const DruckerPrager& dp) {
+// The rate with the plastic multiplier lam = plastic_multiplier(s, grad.strain_rate(), el, dp)
+// given (a caller that also needs it computes it once).
+KOKKOS_FORCEINLINE_FUNCTION SymTensor jaumann_stress_rate(const SymTensor& s, const VelocityGradient& grad,
+                                                          const ElasticModuli& el, const DruckerPrager& dp, Real lam) {
   const SymTensor eps = grad.strain_rate();
   Real wxy, wxz, wyz;
   grad.spin(wxy, wxz, wyz);
@@ -68,7 +69,6 @@ KOKKOS_INLINE_FUNCTION SymTensor jaumann_stress_rate(const SymTensor& s, const V
       rot[a][b] = r;
     }
   const Real tr = eps.trace(), third = tr / Real(3);
-  const Real lam = plastic_multiplier(s, eps, el, dp);
   const SymTensor d = s.deviator();
   const Real q = math::sqrt(s.J2());
   const Real pv = lam * Real(3) * dp.alpha_psi * el.K;         // volumetric plastic part
@@ -81,6 +81,11 @@ KOKKOS_INLINE_FUNCTION SymTensor jaumann_stress_rate(const SymTensor& s, const V
   r.xz = rot[0][2] + Real(2) * el.G * eps.xz - pd * d.xz;
   r.yz = rot[1][2] + Real(2) * el.G * eps.yz - pd * d.yz;
   return r;
+}
+
+KOKKOS_INLINE_FUNCTION SymTensor jaumann_stress_rate(const SymTensor& s, const VelocityGradient& grad,
+                                                     const ElasticModuli& el, const DruckerPrager& dp) {
+  return jaumann_stress_rate(s, grad, el, dp, plastic_multiplier(s, grad.strain_rate(), el, dp));
 }
 
 }  // namespace geosph

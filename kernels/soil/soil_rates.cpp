@@ -134,17 +134,17 @@ struct SoilRates {
     P.wall_near(i) = friction_wall;
     if (friction_wall < 0) P.friction_load(i) = Real(-1);
     const VelocityGradient L = vg.gradient(prm.gradient_correction);
-    SymTensor rate = jaumann_stress_rate(sig_i, L, s_i.el, s_i.yield);
+    const Real lam = plastic_multiplier(sig_i, L.strain_rate(), s_i.el, s_i.yield);
+    SymTensor rate = jaumann_stress_rate(sig_i, L, s_i.el, s_i.yield, lam);
     // A soil particle with no soil neighbour is a loose grain, not continuum: it carries no
     // stress. The rate takes its start-of-step stress to zero over the step. Without this, a
     // particle thrown off the toe kept the stress it had when contact broke (up to 100x the
     // column's), the wall extrapolated it, and it hovered and bounced over the floor forever.
     if (soil_neighbours == 0 && prm.dt > Real(0)) rate = (Real(-1) / prm.dt) * load_tensor(P.sigma0, i);
-    // equivalent plastic strain rate sqrt(2/3 e_p : e_p) = lambda' / sqrt(3) (deviatoric flow)
-    const Real lam = plastic_multiplier(sig_i, L.strain_rate(), s_i.el, s_i.yield);
     P.drho(i) = drho;
     store<D>(P.a, i, acc);
     store_tensor(P.dsigma, i, rate);
+    // equivalent plastic strain rate sqrt(2/3 e_p : e_p) = lambda' / sqrt(3) (deviatoric flow)
     P.deps_p(i) = lam * Real(0.5773502691896258);
   }
 };
