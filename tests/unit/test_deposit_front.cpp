@@ -71,7 +71,8 @@ void check_step() {
   EXPECT_LT(std::fabs(v[1] - end), 0.1 * dp);
   EXPECT_TRUE(std::isinf(v[2]) && v[2] < 0) << "no soil is 30 mm thick";
   ASSERT_GT(beyond, last + dp);
-  EXPECT_NEAR(v[3], last, 1e-9) << "the front lies beyond the soil";
+  // (the particle's own coordinate: in single precision 0.29875 is stored 1.3e-8 off)
+  EXPECT_NEAR(v[3], last, 1e-9 + 4 * real_epsilon * last) << "the front lies beyond the soil";
 }
 
 TEST(DepositFront, StepIn2D) { check_step<2>(); }
