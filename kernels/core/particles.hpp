@@ -44,6 +44,7 @@ struct Particles {
   TensorView R;       // artificial stress (Gray et al. 2001) of the current stress
   ScalarView eps_p;   // accumulated equivalent plastic strain
   ScalarView deps_p;  // its rate from the last force evaluation
+  ScalarView vol;     // soil and walls: m / rho, computed by the soil gather's pre-pass (scratch)
   VectorView<D> X;    // reference (initial) position, for displacements
   // soil next to a Coulomb-friction wall, from the last force evaluation (soil/soil_rates.cpp)
   ScalarView wall_fn;       // the walls' normal acceleration (signed, along wall_n)
@@ -118,6 +119,7 @@ struct Particles {
       f("geosph::R", P.R, FieldIo{});
       f("geosph::eps_p", P.eps_p, FieldIo{"plastic_strain", S::Scalar});
       f("geosph::deps_p", P.deps_p, FieldIo{"plastic_strain_rate", S::No});
+      f("geosph::vol", P.vol, FieldIo{});
       f("geosph::X", P.X, FieldIo{"reference_position", S::Vector});
       f("geosph::wall_fn", P.wall_fn, FieldIo{});
       f("geosph::wall_n", P.wall_n, FieldIo{});

@@ -127,9 +127,23 @@ struct CellGrid {
   // carriers of a saturated soil sit on the same lattice points (coupling/).
   template <bool Coincident = false, class F>
   KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbour(const Vec<D>& xi, int self, F&& f) const {
-    if (self >= 0 && self < rows) for_each_in_row<Coincident>(xi, self, f);
-    else scan_cells<Coincident>(xi, self, support2, f);
+    const NoFactor none;
+    if (self >= 0 && self < rows) for_each_in_row<Coincident>(xi, self, f, none);
+    else scan_cells<Coincident>(xi, self, support2, f, none);
   }
+
+  // As for_each_neighbour, calling f(j, r_ij, r, factor(r)): the factor (a kernel gradient, say)
+  // is computed for the buffered neighbours in a loop of its own, where the distances' square
+  // roots and its divisions run side by side instead of at the head of each pair law's chain of
+  // dependent operations.
+  template <bool Coincident = false, class Factor, class F>
+  KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbour_with(const Vec<D>& xi, int self, const Factor& factor,
+                                                           F&& f) const {
+    if (self >= 0 && self < rows) for_each_in_row<Coincident>(xi, self, f, factor);
+    else scan_cells<Coincident>(xi, self, support2, f, factor);
+  }
+
+  struct NoFactor {};  // the pair law takes (j, r_ij, r)
 
   // Sums a pair law over the neighbours of a particle: sum[0..N) += the terms a law(j, r_ij, r,
   // keep, c) writes to c[0..N). With simd_rows (and Simd: a caller whose law does not vectorise
@@ -148,7 +162,7 @@ struct CellGrid {
     };
     if constexpr (Simd && simd_rows) {
       if (self >= 0 && self < rows) sum_row<N, Coincident>(xi, self, f, s0, s1, s2, s3, s4, s5, s6, s7);
-      else scan_cells<Coincident>(xi, self, support2, filtered);
+      else scan_cells<Coincident>(xi, self, support2, filtered, NoFactor{});
     } else {
       for_each_neighbour<Coincident>(xi, self, filtered);
     }
@@ -242,9 +256,10 @@ struct CellGrid {
   }
 
   // The cell scan behind for_each_neighbour.
-  template <bool Coincident, class F>
-  KOKKOS_FORCEINLINE_FUNCTION void scan_cells(const Vec<D>& xi, int self, Real radius2, F& f) const {
-    Filter<F> filter(f);
+  template <bool Coincident, class F, class Factor>
+  KOKKOS_FORCEINLINE_FUNCTION void scan_cells(const Vec<D>& xi, int self, Real radius2, F& f,
+                                              const Factor& factor) const {
+    Filter<F, Factor> filter(f, factor);
     auto range = [&](int begin, int end) GEOSPH_INLINE_LAMBDA {
       for (int s = begin; s < end; ++s) {
         const int j = sorted(s);
@@ -295,9 +310,9 @@ struct CellGrid {
   }
 
   // A Verlet row: the same filter over the row's particles at their current positions.
-  template <bool Coincident, class F>
-  KOKKOS_FORCEINLINE_FUNCTION void for_each_in_row(const Vec<D>& xi, int self, F& f) const {
-    Filter<F> filter(f);
+  template <bool Coincident, class F, class Factor>
+  KOKKOS_FORCEINLINE_FUNCTION void for_each_in_row(const Vec<D>& xi, int self, F& f, const Factor& factor) const {
+    Filter<F, Factor> filter(f, factor);
     const std::size_t end = row_end(self);
     for (std::size_t s = row_begin(self); s < end; ++s) {
       const int j = row_nbr(s);
@@ -320,15 +335,16 @@ struct CellGrid {
   // Candidates pass a branch-free test into a small buffer, and the pair law f runs on the kept
   // ones: whether a candidate is inside the support is close to a coin toss in a moving flow, and
   // mispredicting it costs more than the test.
-  template <class F>
+  template <class F, class Factor>
   struct Filter {
     F& f;
+    const Factor& factor;
     int n = 0;
     int j_[GEOSPH_FILTER_BUFFER];
     Real r2_[GEOSPH_FILTER_BUFFER];
     Real r_[GEOSPH_FILTER_BUFFER][D];
 
-    KOKKOS_FORCEINLINE_FUNCTION explicit Filter(F& pair_law) : f(pair_law) {}
+    KOKKOS_FORCEINLINE_FUNCTION Filter(F& pair_law, const Factor& fac) : f(pair_law), factor(fac) {}
     KOKKOS_FORCEINLINE_FUNCTION void offer(int j, const Vec<D>& rij, Real r2, bool keep) {
       j_[n] = j;
       r2_[n] = r2;
@@ -337,10 +353,23 @@ struct CellGrid {
       if (n == GEOSPH_FILTER_BUFFER) flush();
     }
     KOKKOS_FORCEINLINE_FUNCTION void flush() {
-      for (int k = 0; k < n; ++k) {
-        Vec<D> rij;
-        for (int a = 0; a < D; ++a) rij[a] = r_[k][a];
-        f(j_[k], rij, math::sqrt(r2_[k]));
+      // the distances first, in a loop of their own: the square roots then run side by side
+      // instead of at the head of each pair law's chain of dependent operations
+      for (int k = 0; k < n; ++k) r2_[k] = math::sqrt(r2_[k]);
+      if constexpr (std::is_same<Factor, NoFactor>::value) {
+        for (int k = 0; k < n; ++k) {
+          Vec<D> rij;
+          for (int a = 0; a < D; ++a) rij[a] = r_[k][a];
+          f(j_[k], rij, r2_[k]);
+        }
+      } else {
+        Real w[GEOSPH_FILTER_BUFFER];
+        for (int k = 0; k < n; ++k) w[k] = factor(r2_[k]);
+        for (int k = 0; k < n; ++k) {
+          Vec<D> rij;
+          for (int a = 0; a < D; ++a) rij[a] = r_[k][a];
+          f(j_[k], rij, r2_[k], w[k]);
+        }
       }
       n = 0;
     }

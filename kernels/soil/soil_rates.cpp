@@ -67,12 +67,13 @@ struct SoilRates {
     VelocityGradientSum<D> vg = VelocityGradientSum<D>::zero();
     // walls' velocity in the slip law (the water's extrapolation is another field in a coupled case)
     const VectorView<D>& wall_v = P.coupling_fields ? P.vg_soil : P.vg;
-    grid.for_each_neighbour(x_i, i, [&](int j, const Vec<D>& r_ij, Real r) GEOSPH_INLINE_LAMBDA {
+    const auto dWdr_over_r = [&](Real r) GEOSPH_INLINE_LAMBDA { return prm.kernel.template dWdr_over_r_as<K>(r); };
+    grid.for_each_neighbour_with(x_i, i, dWdr_over_r, [&](int j, const Vec<D>& r_ij, Real r, Real dW) GEOSPH_INLINE_LAMBDA {
       const int kind_j = P.kind(j);
       if (kind_j == int(Kind::Fluid)) return;
-      const Vec<D> gradW = prm.kernel.template dWdr_over_r_as<K>(r) * r_ij;
+      const Vec<D> gradW = dW * r_ij;
       const Real m_j = P.m(j);
-      const Real V_j = m_j / P.rho(j);
+      const Real V_j = P.vol(j);
       const Vec<D> v_ij = v_i - load<D>(P.v, j);
       // m_j (sigma_i + sigma_j) / (rho_i rho_j) = V_j (sigma_i + sigma_j) / rho_i, walls included
       const Real k_sig = V_j * inv_rho_i;
@@ -220,6 +221,10 @@ template <int D>
 void compute_soil_rates(const Particles<D>& P, const CellGrid<D>& grid, const SoilTable& soils,
                         const WallTable& walls, const SphParams<D>& prm) {
   if (P.soil_end() <= P.soil_begin()) return;
+  // Each neighbour's volume once a particle, not once a pair (the same operation: bit-identical).
+  auto m = P.m, rho = P.rho, vol = P.vol;
+  Kokkos::parallel_for("geosph::soil::volumes", Kokkos::RangePolicy<>(0, P.soil_end()),
+                       KOKKOS_LAMBDA(int i) { vol(i) = m(i) / rho(i); });
   with_kernel_type(prm.kernel.type, [&](auto kernel) {
     Kokkos::parallel_for("geosph::soil::rates",
                          Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.soil_begin(), P.soil_end()),
