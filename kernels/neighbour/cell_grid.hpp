@@ -151,8 +151,10 @@ struct CellGrid {
   // row and must write zeros when keep is false, branch-free: on CPUs the row is one SIMD loop,
   // whose sum runs in the order of the vector lanes, fixed by the row alone. Otherwise g runs for
   // every neighbour the scalar filter loop keeps (keep = true; it may branch and return early).
-  template <int N, bool Coincident = false, bool Simd = simd_rows, class F, class G>
-  KOKKOS_FORCEINLINE_FUNCTION void sum_over_neighbours(const Vec<D>& xi, int self, F& f, G& g, Real (&sum)[N]) const {
+  // With a Factor (not NoFactor), g takes factor(r) in place of keep, as for_each_neighbour_with.
+  template <int N, bool Coincident = false, bool Simd = simd_rows, class F, class G, class Factor = NoFactor>
+  KOKKOS_FORCEINLINE_FUNCTION void sum_over_neighbours(const Vec<D>& xi, int self, F& f, G& g, Real (&sum)[N],
+                                                       const Factor& factor = Factor{}) const {
     static_assert(N >= 1 && N <= 8, "up to 8 summed terms");
     Real s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;
     auto filtered = [&](int j, const Vec<D>& rij, Real r) GEOSPH_INLINE_LAMBDA {
@@ -160,11 +162,20 @@ struct CellGrid {
       g(j, rij, r, true, c);
       accumulate<N>(c, s0, s1, s2, s3, s4, s5, s6, s7);
     };
+    auto filtered_with = [&](int j, const Vec<D>& rij, Real r, Real w) GEOSPH_INLINE_LAMBDA {
+      Real c[N];
+      g(j, rij, r, w, c);
+      accumulate<N>(c, s0, s1, s2, s3, s4, s5, s6, s7);
+    };
+    constexpr bool plain = std::is_same<Factor, NoFactor>::value;
     if constexpr (Simd && simd_rows) {
       if (self >= 0 && self < rows) sum_row<N, Coincident>(xi, self, f, s0, s1, s2, s3, s4, s5, s6, s7);
-      else scan_cells<Coincident>(xi, self, support2, filtered, NoFactor{});
-    } else {
+      else if constexpr (plain) scan_cells<Coincident>(xi, self, support2, filtered, factor);
+      else scan_cells<Coincident>(xi, self, support2, filtered_with, factor);
+    } else if constexpr (plain) {
       for_each_neighbour<Coincident>(xi, self, filtered);
+    } else {
+      for_each_neighbour_with<Coincident>(xi, self, factor, filtered_with);
     }
     const Real s[8] = {s0, s1, s2, s3, s4, s5, s6, s7};
     for (int k = 0; k < N; ++k) sum[k] += s[k];

@@ -41,12 +41,13 @@ struct FluidRates {
   // a skipped neighbour being a zero kernel gradient, which every term is proportional to.
   // Otherwise (keep is true) skipped neighbours return early: the scalar loop runs faster with
   // the branches (2D fluid gather 4.3 ms masked against 3.5 ms, bench/README.md).
+  // F_given: the kernel gradient factor, when the neighbour loop computed it (the scalar loop).
   template <bool Masked>
   KOKKOS_FORCEINLINE_FUNCTION void pair(const Self& s, int j, const Vec<D>& r_ij, Real r, bool keep,
-                                        Real (&c)[N]) const {
+                                        Real (&c)[N], Real F_given = Real(0)) const {
     const int kind_j = P.kind(j), mat_j = OneFluid ? s.mat : P.mat(j);
     const bool wall = kind_j == int(Kind::Wall), fluid = kind_j == int(Kind::Fluid);
-    Real F = prm.kernel.template dWdr_over_r_as<K>(r);
+    Real F = Masked ? prm.kernel.template dWdr_over_r_as<K>(r) : F_given;
     if constexpr (Masked && OneFluid) {
       F = (keep & (fluid | wall)) ? F : Real(0);
     } else if constexpr (Masked) {
@@ -108,12 +109,13 @@ struct FluidRates {
     auto masked = [&](int j, const Vec<D>& r_ij, Real r, bool keep, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
       pair<true>(s, j, r_ij, r, keep, c);
     };
-    auto branchy = [&](int j, const Vec<D>& r_ij, Real r, bool keep, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
-      pair<false>(s, j, r_ij, r, keep, c);
+    auto branchy = [&](int j, const Vec<D>& r_ij, Real r, Real F, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
+      pair<false>(s, j, r_ij, r, true, c, F);
     };
+    const auto dWdr_over_r = [&](Real r) GEOSPH_INLINE_LAMBDA { return prm.kernel.template dWdr_over_r_as<K>(r); };
     // the porous law does not vectorise (GCC 12 makes the porosity read a masked load it cannot
     // emulate): its rows take the scalar loop
-    grid.template sum_over_neighbours<N, false, !Porous>(s.x, i, masked, branchy, sum);
+    grid.template sum_over_neighbours<N, false, !Porous>(s.x, i, masked, branchy, sum, dWdr_over_r);
     P.drho(i) = sum[0];
     Vec<D> acc;
     for (int a = 0; a < D; ++a) acc[a] = sum[1 + a];
