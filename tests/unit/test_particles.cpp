@@ -25,7 +25,7 @@ TEST(Particles, ReserveGrowsAndKeepsContents) {
   EXPECT_EQ(P.capacity(), 1000);
   int sized = 0;
   P.for_each_field([&](const char*, auto& view, FieldIo) { sized += int(view.extent(0)) == 1000; });
-  EXPECT_EQ(sized, 25) << "every field grows (14 + 11 soil fields)";
+  EXPECT_EQ(sized, 26) << "every field grows (14 + 12 soil fields)";
   auto x2 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.x);
   auto k2 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.kind);
   for (int i = 0; i < 10; ++i) {
