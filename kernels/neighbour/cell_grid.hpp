@@ -35,10 +35,14 @@
 // One SIMD loop over a Verlet row on CPUs (lanes = row entries, the neighbours' fields gathered),
 // over whole vectors of 64 bytes (rows are padded); device compilers run it as a plain loop.
 #if defined(_OPENMP) && !defined(__CUDA_ARCH__) && !defined(__HIP_DEVICE_COMPILE__) && !defined(__SYCL_DEVICE_ONLY__)
-#define GEOSPH_ROW_SIMD _Pragma("omp simd reduction(+ : s0, s1, s2, s3, s4, s5, s6, s7)")
+#define GEOSPH_ROW_SIMD \
+  _Pragma("omp simd reduction(+ : s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13, s14, s15)")
+#define GEOSPH_ROW_SIMD_8 \
+  _Pragma("omp simd simdlen(8) reduction(+ : s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13, s14, s15)")
 #define GEOSPH_ROW_LANES int(64 / sizeof(Real))
 #else
 #define GEOSPH_ROW_SIMD
+#define GEOSPH_ROW_SIMD_8
 #define GEOSPH_ROW_LANES 1
 #endif
 
@@ -76,13 +80,16 @@ struct CellGrid {
   IntView row_nbr;       // row i at [i row_stride, i row_stride + row_count(i)), in the build's cell-scan order
   VectorView<D> xl;      // current positions, for the rows' distance tests
 
+  KOKKOS_INLINE_FUNCTION bool has_row(int i) const { return i >= 0 && i < rows; }
   // 64-bit offsets: n x row_stride passes 2^31 at about 17 M particles in 3D
   KOKKOS_INLINE_FUNCTION std::size_t row_begin(int i) const { return std::size_t(i) * std::size_t(row_stride); }
   KOKKOS_INLINE_FUNCTION std::size_t row_end(int i) const { return row_begin(i) + std::size_t(row_count(i)); }
   // A row's length rounded up to whole SIMD vectors (the padding repeats the particle itself).
   static constexpr int row_lanes = GEOSPH_ROW_LANES;
-  // Sums over rows run as SIMD loops in 3D only: in 2D a row (~23 entries) is too short for the
-  // gathers to pay (bench/README.md: 2D fluid gather 4.0 -> 4.4 ms, 3D 13.4 -> 8.8 ms).
+  // The fluid's sums over rows run as SIMD loops in 3D only: in 2D a row (~23 entries) is too
+  // short for its gathers to pay (bench/README.md: 2D fluid gather 4.0 -> 4.4 ms, 3D 13.4 -> 8.8
+  // ms). The 2D soil law, with more arithmetic a gathered value, runs its rows as SIMD loops
+  // (soil/soil_rates.cpp).
   static constexpr bool simd_rows = D == 3;
   KOKKOS_INLINE_FUNCTION static int padded_count(int count) { return (count + row_lanes - 1) / row_lanes * row_lanes; }
 
@@ -146,45 +153,55 @@ struct CellGrid {
   struct NoFactor {};  // the pair law takes (j, r_ij, r)
 
   // Sums a pair law over the neighbours of a particle: sum[0..N) += the terms a law(j, r_ij, r,
-  // keep, c) writes to c[0..N). With simd_rows (and Simd: a caller whose law does not vectorise
-  // opts out) and a row, f runs for every entry of the padded
-  // row and must write zeros when keep is false, branch-free: on CPUs the row is one SIMD loop,
-  // whose sum runs in the order of the vector lanes, fixed by the row alone. Otherwise g runs for
-  // every neighbour the scalar filter loop keeps (keep = true; it may branch and return early).
-  // With a Factor (not NoFactor), g takes factor(r) in place of keep, as for_each_neighbour_with.
+  // keep, c) writes to c[0..N). With Simd (the default: simd_rows) and a row, f runs for every
+  // entry of the padded row and must write zeros when keep is false, branch-free: on CPUs the row
+  // is one SIMD loop, whose sum runs in the order of the vector lanes, fixed by the row alone.
+  // Otherwise g runs for every neighbour the scalar filter loop keeps (keep = true; it may branch
+  // and return early). With a Factor (not NoFactor), g takes factor(r) in place of keep, as
+  // for_each_neighbour_with.
   template <int N, bool Coincident = false, bool Simd = simd_rows, class F, class G, class Factor = NoFactor>
   KOKKOS_FORCEINLINE_FUNCTION void sum_over_neighbours(const Vec<D>& xi, int self, F& f, G& g, Real (&sum)[N],
                                                        const Factor& factor = Factor{}) const {
-    static_assert(N >= 1 && N <= 8, "up to 8 summed terms");
-    Real s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;
+    static_assert(N >= 1 && N <= max_sums, "up to max_sums summed terms");
+    Real s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;  // the pairs' sums
+    Real s8 = 0, s9 = 0, s10 = 0, s11 = 0, s12 = 0, s13 = 0, s14 = 0, s15 = 0;
     auto filtered = [&](int j, const Vec<D>& rij, Real r) GEOSPH_INLINE_LAMBDA {
       Real c[N];
       g(j, rij, r, true, c);
-      accumulate<N>(c, s0, s1, s2, s3, s4, s5, s6, s7);
+      accumulate<N>(c, s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13, s14, s15);
     };
     auto filtered_with = [&](int j, const Vec<D>& rij, Real r, Real w) GEOSPH_INLINE_LAMBDA {
       Real c[N];
       g(j, rij, r, w, c);
-      accumulate<N>(c, s0, s1, s2, s3, s4, s5, s6, s7);
+      accumulate<N>(c, s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13, s14, s15);
     };
     constexpr bool plain = std::is_same<Factor, NoFactor>::value;
-    if constexpr (Simd && simd_rows) {
-      if (self >= 0 && self < rows) sum_row<N, Coincident>(xi, self, f, s0, s1, s2, s3, s4, s5, s6, s7);
-      else if constexpr (plain) scan_cells<Coincident>(xi, self, support2, filtered, factor);
+    if constexpr (Simd) {
+      if (self >= 0 && self < rows) {
+        Real row[N] = {};
+        sum_row<N, Coincident>(xi, self, f, row);
+        for (int k = 0; k < N; ++k) sum[k] += row[k];
+        return;
+      }
+      if constexpr (plain) scan_cells<Coincident>(xi, self, support2, filtered, factor);
       else scan_cells<Coincident>(xi, self, support2, filtered_with, factor);
     } else if constexpr (plain) {
       for_each_neighbour<Coincident>(xi, self, filtered);
     } else {
       for_each_neighbour_with<Coincident>(xi, self, factor, filtered_with);
     }
-    const Real s[8] = {s0, s1, s2, s3, s4, s5, s6, s7};
+    const Real s[max_sums] = {s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13, s14, s15};
     for (int k = 0; k < N; ++k) sum[k] += s[k];
   }
+
+  static constexpr int max_sums = 16;  // terms a SIMD row loop sums (named accumulators s0..s15)
 
   // s_k += c[k] for k < N (named accumulators: an OpenMP reduction cannot take an array).
   template <int N>
   KOKKOS_FORCEINLINE_FUNCTION static void accumulate(const Real (&c)[N], Real& s0, Real& s1, Real& s2, Real& s3,
-                                                     Real& s4, Real& s5, Real& s6, Real& s7) {
+                                                     Real& s4, Real& s5, Real& s6, Real& s7, Real& s8, Real& s9,
+                                                     Real& s10, Real& s11, Real& s12, Real& s13, Real& s14,
+                                                     Real& s15) {
     s0 += c[0];
     if constexpr (N > 1) s1 += c[1];
     if constexpr (N > 2) s2 += c[2];
@@ -193,13 +210,22 @@ struct CellGrid {
     if constexpr (N > 5) s5 += c[5];
     if constexpr (N > 6) s6 += c[6];
     if constexpr (N > 7) s7 += c[7];
+    if constexpr (N > 8) s8 += c[8];
+    if constexpr (N > 9) s9 += c[9];
+    if constexpr (N > 10) s10 += c[10];
+    if constexpr (N > 11) s11 += c[11];
+    if constexpr (N > 12) s12 += c[12];
+    if constexpr (N > 13) s13 += c[13];
+    if constexpr (N > 14) s14 += c[14];
+    if constexpr (N > 15) s15 += c[15];
   }
 
   // The SIMD loop behind sum_over_neighbours (a function of its own: the OpenMP reduction needs
-  // its accumulators as plain variables).
-  template <int N, bool Coincident, class F>
-  KOKKOS_FORCEINLINE_FUNCTION void sum_row(const Vec<D>& xi, int self, F& f, Real& r0, Real& r1, Real& r2_,
-                                           Real& r3, Real& r4, Real& r5, Real& r6, Real& r7) const {
+  // its accumulators as plain variables). Simdlen8: 8 lanes a vector (GCC otherwise takes 16 for
+  // a law with byte-sized masks, and a row of 24 then runs a third of its entries in the scalar
+  // epilogue: the 2D soil law 5.81 -> 4.77 ms; the 3D fluid law, 7.2 -> 8.2 ms, keeps the default).
+  template <int N, bool Coincident, bool Simdlen8 = false, class F>
+  KOKKOS_FORCEINLINE_FUNCTION void sum_row(const Vec<D>& xi, int self, F& f, Real (&sum)[N]) const {
     const int* nbr = row_nbr.data() + row_begin(self);
     const int count = padded_count(row_count(self));
     // loop invariants in locals: the vectoriser speculates nothing it has to load from *this
@@ -209,24 +235,45 @@ struct CellGrid {
       period[a] = periodic[a] ? length[a] : Real(0);
       half[a] = Real(0.5) * length[a];
     }
+    // x, y(, z) per particle (host layout) read through a local pointer: a law's stores may alias
+    // the View's handle in *this, which would then be loaded in the loop and stop the vectoriser
+    constexpr bool right = std::is_same<typename VectorView<D>::array_layout, Kokkos::LayoutRight>::value;
+    const Real* x = xl.data();
     Real s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;
-    GEOSPH_ROW_SIMD
-    for (int k = 0; k < count; ++k) {
+    Real s8 = 0, s9 = 0, s10 = 0, s11 = 0, s12 = 0, s13 = 0, s14 = 0, s15 = 0;
+    auto entry = [&](int k, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {  // row entry k's terms
       const int j = nbr[k];
       Vec<D> rij;
       auto axis = [&](int a) GEOSPH_INLINE_LAMBDA {
-        const Real d = xi[a] - xl(j, a);  // minimum image, branch-free
+        Real xa;
+        if constexpr (right) xa = x[j * D + a];  // an int index: 32-bit gathers
+        else xa = xl(j, a);
+        const Real d = xi[a] - xa;  // minimum image, branch-free
         rij[a] = d - period[a] * (Real(d > half[a]) - Real(d < -half[a]));
       };
       axis(0);  // no loop over axes: the SIMD loop must hold no inner loop
       if constexpr (D > 1) axis(1);
       if constexpr (D > 2) axis(2);
       const Real r2 = dot(rij, rij);
-      Real c[N];
       f(j, rij, math::sqrt(r2), (r2 < radius2) & (Coincident | (r2 > Real(0))) & (j != self), c);
-      accumulate<N>(c, s0, s1, s2, s3, s4, s5, s6, s7);
+    };
+    if constexpr (Simdlen8) {
+      GEOSPH_ROW_SIMD_8
+      for (int k = 0; k < count; ++k) {
+        Real c[N];
+        entry(k, c);
+        accumulate<N>(c, s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13, s14, s15);
+      }
+    } else {
+      GEOSPH_ROW_SIMD
+      for (int k = 0; k < count; ++k) {
+        Real c[N];
+        entry(k, c);
+        accumulate<N>(c, s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13, s14, s15);
+      }
     }
-    r0 += s0; r1 += s1; r2_ += s2; r3 += s3; r4 += s4; r5 += s5; r6 += s6; r7 += s7;
+    const Real s[max_sums] = {s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13, s14, s15};
+    for (int k = 0; k < N; ++k) sum[k] += s[k];
   }
 
   // Calls f(begin, end) for each contiguous range of `sorted` holding the cells around xi, in

@@ -112,9 +112,8 @@ void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const Ve
           int* row = &nbr(std::size_t(i) * stride);
           const int c = g.collect_row(load<D>(x_build, i), i, floor(i), row, stride - 1);
           count(i) = c;
-          // the SIMD loop runs whole vectors: pad the row with the particle itself (never kept)
-          if (CellGrid<D>::simd_rows)
-            for (int k = c; k < g.padded_count(c) && k < stride; ++k) row[k] = i;
+          // the SIMD loops run whole vectors: pad the row with the particle itself (never kept)
+          for (int k = c; k < g.padded_count(c) && k < stride; ++k) row[k] = i;
           if (c > m) m = c;
         },
         Kokkos::Max<int>(longest));

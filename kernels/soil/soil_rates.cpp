@@ -33,6 +33,12 @@ void compute_artificial_stress(const Particles<D>& P, const SoilTable& soils) {
                        ArtificialStress<D>{P.sigma, P.R, P.rho, P.mat, soils});
 }
 
+// The soil gather. Scalar: one loop over the neighbours, each law taking its branch (fluid skipped,
+// walls, the artificial stress only where a pair is in tension). SimdRows (2D with Verlet rows, on
+// CPUs one SIMD loop over the row): the soil neighbours' terms but the artificial stress for every
+// row entry, masked and branch-free; then, for a particle that has wall neighbours or a neighbour
+// that may be in tension, a scalar pass over the same neighbours adds the walls' terms and the
+// artificial stress. 3D keeps the scalar loop: its SIMD lanes would sum 26 terms.
 template <int D, KernelType K>
 struct SoilRates {
   Particles<D> P;
@@ -40,6 +46,9 @@ struct SoilRates {
   SoilTable soils;
   WallTable walls;
   SphParams<D> prm;
+
+  static constexpr bool SimdRows = D == 2;
+  static constexpr int N = 12;  // the SIMD rows' sums: drho, acc (2), G (4), M (3), soil, extra
 
   // Whether the components a pair's force reads (the in-plane ones in 2D) are not all zero.
   template <int Dim>
@@ -49,70 +58,167 @@ struct SoilRates {
     return in_plane | (t.zz != Real(0)) | (t.xz != Real(0)) | (t.yz != Real(0));
   }
 
-  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
-    const Vec<D> x_i = load<D>(P.x, i);
-    const Vec<D> v_i = load<D>(P.v, i);
-    const Real rho_i = P.rho(i), inv_rho_i = Real(1) / rho_i;
-    const SoilMaterial s_i = soils(P.mat(i));
-    const SymTensor sig_i = load_tensor(P.sigma, i);
-    const SymTensor R_i = load_tensor(P.R, i);
-    const bool tension_i = nonzero<D>(R_i);
-    SphParams<D> visc = prm;  // Monaghan coefficients of this soil
-    visc.alpha = s_i.alpha;
-    visc.beta = s_i.beta;
-    Real drho = 0;
-    Vec<D> acc = Vec<D>::zero(), acc_wall = Vec<D>::zero(), wall_grad = Vec<D>::zero();
-    Real wall_W = -1;
-    int wall_mat = -1, wall_near = -1, soil_neighbours = 0;
-    VelocityGradientSum<D> vg = VelocityGradientSum<D>::zero();
+  // The particle's own state, read once.
+  struct Self {
+    Vec<D> x, v;
+    Real rho, inv_rho;
+    SoilMaterial s;
+    SymTensor sig, R;
+    bool tension;
+    SphParams<D> visc;  // Monaghan coefficients of this soil
+  };
+
+  // What the walls add, apart from the density rate and the velocity gradient.
+  struct WallSums {
+    Vec<D> acc, grad;  // their force, and sum V_j grad W (against the walls' normal)
+    Real W = -1;       // the nearest wall's kernel value, its material and index
+    int mat = -1, near = -1;
+  };
+
+  // Soil neighbour j's terms but the artificial stress: the density rate, the stress force, the
+  // viscous force (Select: branch-free) and the velocity gradient's (VelocityGradientSum).
+  KOKKOS_FORCEINLINE_FUNCTION Real soil_density_rate(int j, const Vec<D>& v_ij, const Vec<D>& gradW) const {
+    return continuity_term(P.m(j), v_ij, gradW);
+  }
+  KOKKOS_FORCEINLINE_FUNCTION Vec<D> soil_stress(const Self& s, int j, const SymTensor& sig_j, const Vec<D>& gradW) const {
+    // m_j (sigma_i + sigma_j) / (rho_i rho_j) = V_j (sigma_i + sigma_j) / rho_i, walls included
+    return stress_acceleration<D>(P.vol(j) * s.inv_rho, s.sig + sig_j, gradW);
+  }
+  template <bool Select>
+  KOKKOS_FORCEINLINE_FUNCTION Vec<D> soil_viscous(const Self& s, int j, const Vec<D>& v_ij, const Vec<D>& r_ij, Real r,
+                                                  const Vec<D>& gradW) const {
+    return viscous_acceleration<D, Select>(s.visc, P.m(j), s.s.c_p, Real(0.5) * (s.rho + P.rho(j)), v_ij, r_ij, r, gradW);
+  }
+  // The artificial stress between soil particles i and j, added to f where one is in tension.
+  KOKKOS_FORCEINLINE_FUNCTION void add_tension(const Self& s, int j, Real r, const Vec<D>& gradW, Vec<D>& f) const {
+    const SymTensor R_j = load_tensor(P.R, j);
+    if (s.tension || nonzero<D>(R_j))
+      f += artificial_stress_acceleration<D>(P.m(j), s.R + R_j, prm.kernel.template W_as<K>(r) / prm.W_dp, s.s.as_n,
+                                             gradW);
+  }
+
+  // Wall neighbour j: its density rate and velocity gradient terms, its force and the nearest wall.
+  KOKKOS_FORCEINLINE_FUNCTION void wall_pair(const Self& s, int j, const Vec<D>& r_ij, Real r, const Vec<D>& gradW,
+                                             Real& drho, VelocityGradientSum<D>& vg, WallSums& w) const {
     // walls' velocity in the slip law (the water's extrapolation is another field in a coupled case)
     const VectorView<D>& wall_v = P.coupling_fields ? P.vg_soil : P.vg;
+    const Real V_j = P.vol(j);
+    const Vec<D> v_ij = s.v - load<D>(P.v, j);
+    // walls have no soil density: they mirror the soil particle's (their mass V_j rho_i)
+    const Real m_eff = V_j * s.rho;
+    drho += continuity_term(m_eff, v_ij, gradW);  // the wall's own velocity
+    const Vec<D> vv_ij = s.v - load<D>(wall_v, j);  // the slip law's
+    vg.add(V_j, -vv_ij, r_ij, gradW);
+    Vec<D> f = stress_acceleration<D>(V_j * s.inv_rho, s.sig + load_tensor(P.sigma, j), gradW);
+    f += viscous_acceleration(s.visc, m_eff, s.s.c_p, s.rho, vv_ij, r_ij, r, gradW);
+    f += wall_contact_acceleration<D>(prm.dp, s.s.c_p, r_ij, r, v_ij);
+    w.acc += f;
+    w.grad += V_j * gradW;
+    const Real W = prm.kernel.template W_as<K>(r);
+    if (W > w.W) {
+      w.W = W;
+      w.mat = P.mat(j);
+      w.near = j;
+    }
+  }
+
+  // A SIMD row's lane: soil neighbour j's terms (zero for any other entry, branch-free), and
+  // whether the scalar pass must see j (a wall, or soil whose stress may be in tension: the
+  // bound artificial_stress tests).
+  KOKKOS_FORCEINLINE_FUNCTION void lane(const Self& s, int j, const Vec<D>& r_ij, Real r, bool keep, Real (&c)[N]) const {
+    static_assert(D == 2, "the SIMD rows' soil law is 2D");
+    const int kind_j = P.kind(j);
+    const bool soil = kind_j == int(Kind::Soil), wall = kind_j == int(Kind::Wall);
+    const Real dW = prm.kernel.template dWdr_over_r_as<K>(r);
+    const Real F = (keep & soil) ? dW : Real(0);
+    const Vec<D> gradW = F * r_ij;
+    const Vec<D> v_ij = s.v - load<D>(P.v, j);
+    const Real sxx = P.sigma(j, 0), syy = P.sigma(j, 1), sxy = P.sigma(j, 3);
+    const SymTensor sig_j{sxx, syy, Real(0), sxy, Real(0), Real(0)};
+    c[0] = soil_density_rate(j, v_ij, gradW);
+    const Vec<D> f = soil_stress(s, j, sig_j, gradW) + soil_viscous<true>(s, j, v_ij, r_ij, r, gradW);
+    c[1] = f[0];
+    c[2] = f[1];
+    const auto t = VelocityGradientSum<D>::terms_2d(P.vol(j), -v_ij, r_ij, gradW);
+    GEOSPH_UNROLL
+    for (int k = 0; k < 7; ++k) c[3 + k] = t.t[k];
+    c[10] = Real(keep & soil);
+    const Real ax = math::fabs(sxy);
+    const bool maybe_tension = math::max(sxx + ax, syy + ax) > Real(0);
+    c[11] = Real(keep & (wall | (soil & maybe_tension)));
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    Self s;
+    s.x = load<D>(P.x, i);
+    s.v = load<D>(P.v, i);
+    s.rho = P.rho(i);
+    s.inv_rho = Real(1) / s.rho;
+    s.s = soils(P.mat(i));
+    s.sig = load_tensor(P.sigma, i);
+    s.R = load_tensor(P.R, i);
+    s.tension = nonzero<D>(s.R);
+    s.visc = prm;
+    s.visc.alpha = s.s.alpha;
+    s.visc.beta = s.s.beta;
+    Real drho = 0;
+    Vec<D> acc = Vec<D>::zero();
+    WallSums w;
+    w.acc = w.grad = Vec<D>::zero();
+    int soil_neighbours = 0;
+    VelocityGradientSum<D> vg = VelocityGradientSum<D>::zero();
     const auto dWdr_over_r = [&](Real r) GEOSPH_INLINE_LAMBDA { return prm.kernel.template dWdr_over_r_as<K>(r); };
-    grid.for_each_neighbour_with(x_i, i, dWdr_over_r, [&](int j, const Vec<D>& r_ij, Real r, Real dW) GEOSPH_INLINE_LAMBDA {
-      const int kind_j = P.kind(j);
-      if (kind_j == int(Kind::Fluid)) return;
-      const Vec<D> gradW = dW * r_ij;
-      const Real m_j = P.m(j);
-      const Real V_j = P.vol(j);
-      const Vec<D> v_ij = v_i - load<D>(P.v, j);
-      // m_j (sigma_i + sigma_j) / (rho_i rho_j) = V_j (sigma_i + sigma_j) / rho_i, walls included
-      const Real k_sig = V_j * inv_rho_i;
-      if (kind_j == int(Kind::Wall)) {
-        // walls have no soil density: they mirror the soil particle's (their mass V_j rho_i)
-        const Real m_eff = V_j * rho_i;
-        drho += continuity_term(m_eff, v_ij, gradW);  // the wall's own velocity
-        const Vec<D> vv_ij = v_i - load<D>(wall_v, j);  // the slip law's
-        vg.add(V_j, -vv_ij, r_ij, gradW);
-        Vec<D> f = stress_acceleration<D>(k_sig, sig_i + load_tensor(P.sigma, j), gradW);
-        f += viscous_acceleration(visc, m_eff, s_i.c_p, rho_i, vv_ij, r_ij, r, gradW);
-        f += wall_contact_acceleration<D>(prm.dp, s_i.c_p, r_ij, r, v_ij);
-        acc_wall += f;
-        wall_grad += V_j * gradW;
-        const Real W = prm.kernel.template W_as<K>(r);
-        if (W > wall_W) {
-          wall_W = W;
-          wall_mat = P.mat(j);
-          wall_near = j;
+    bool scalar = true;
+    if constexpr (SimdRows) {
+      if (grid.has_row(i)) {
+        scalar = false;
+        Real sum[N] = {};
+        auto masked = [&](int j, const Vec<D>& r_ij, Real r, bool keep, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
+          lane(s, j, r_ij, r, keep, c);
+        };
+        grid.template sum_row<N, false, true>(s.x, i, masked, sum);
+        drho = sum[0];
+        acc[0] = sum[1];
+        acc[1] = sum[2];
+        vg.add_terms_2d(sum + 3);
+        soil_neighbours = int(sum[10]);
+        if (sum[11] > Real(0) || s.tension) {  // walls, or the artificial stress
+          grid.for_each_neighbour_with(s.x, i, dWdr_over_r, [&](int j, const Vec<D>& r_ij, Real r, Real dW) GEOSPH_INLINE_LAMBDA {
+            const int kind_j = P.kind(j);
+            if (kind_j == int(Kind::Fluid)) return;
+            const Vec<D> gradW = dW * r_ij;
+            if (kind_j == int(Kind::Wall)) wall_pair(s, j, r_ij, r, gradW, drho, vg, w);
+            else add_tension(s, j, r, gradW, acc);
+          });
         }
-        return;
       }
-      drho += continuity_term(m_j, v_ij, gradW);
-      vg.add(V_j, -v_ij, r_ij, gradW);
-      Vec<D> f = stress_acceleration<D>(k_sig, sig_i + load_tensor(P.sigma, j), gradW);
-      const SymTensor R_j = load_tensor(P.R, j);
-      if (tension_i || nonzero<D>(R_j))
-        f += artificial_stress_acceleration<D>(m_j, R_i + R_j, prm.kernel.template W_as<K>(r) / prm.W_dp, s_i.as_n, gradW);
-      f += viscous_acceleration(visc, m_j, s_i.c_p, Real(0.5) * (rho_i + P.rho(j)), v_ij, r_ij, r, gradW);
-      acc += f;
-      ++soil_neighbours;
-    });
+    }
+    if (scalar) {
+      grid.for_each_neighbour_with(s.x, i, dWdr_over_r, [&](int j, const Vec<D>& r_ij, Real r, Real dW) GEOSPH_INLINE_LAMBDA {
+        const int kind_j = P.kind(j);
+        if (kind_j == int(Kind::Fluid)) return;
+        const Vec<D> gradW = dW * r_ij;
+        if (kind_j == int(Kind::Wall)) {
+          wall_pair(s, j, r_ij, r, gradW, drho, vg, w);
+          return;
+        }
+        const Vec<D> v_ij = s.v - load<D>(P.v, j);
+        drho += soil_density_rate(j, v_ij, gradW);
+        vg.add(P.vol(j), -v_ij, r_ij, gradW);
+        Vec<D> f = soil_stress(s, j, load_tensor(P.sigma, j), gradW);
+        add_tension(s, j, r, gradW, f);
+        f += soil_viscous<false>(s, j, v_ij, r_ij, r, gradW);
+        acc += f;
+        ++soil_neighbours;
+      });
+    }
     acc += prm.gravity;
-    if (prm.damping > Real(0)) acc -= prm.damping * v_i;
+    if (prm.damping > Real(0)) acc -= prm.damping * s.v;
     int friction_wall = -1;
-    if (wall_mat >= 0) {
-      const WallMaterial wm = walls(wall_mat);
+    if (w.mat >= 0) {
+      const WallMaterial wm = walls(w.mat);
       if (wm.slip == WallSlip::NoSlip) {
-        acc += acc_wall;
+        acc += w.acc;
       } else {
         // Free-slip and friction keep the normal part of the walls' force, along n (from the walls
         // into the soil: -sum V_j grad W over wall neighbours); no-slip keeps all of it (its shear
@@ -121,12 +227,12 @@ struct SoilRates {
         // tangential part also drops the wall's share of the normal-stress gradient along the
         // wall, the likely cause of the at-rest column's few-% excess of sigma_v (docs/validation/soil.md). Friction
         // is added by the second pass (SoilWallFriction) from the load smoothed over the soil.
-        const Real g2 = dot(wall_grad, wall_grad);
-        const Vec<D> n = g2 > Real(0) ? (Real(-1) / math::sqrt(g2)) * wall_grad : Vec<D>::zero();
-        const Real fn = dot(acc_wall, n);
+        const Real g2 = dot(w.grad, w.grad);
+        const Vec<D> n = g2 > Real(0) ? (Real(-1) / math::sqrt(g2)) * w.grad : Vec<D>::zero();
+        const Real fn = dot(w.acc, n);
         acc += fn * n;
         if (wm.slip == WallSlip::Friction && g2 > Real(0)) {
-          friction_wall = wall_near;
+          friction_wall = w.near;
           P.wall_fn(i) = fn;
           store<D>(P.wall_n, i, n);
         }
@@ -135,8 +241,8 @@ struct SoilRates {
     P.wall_near(i) = friction_wall;
     if (friction_wall < 0) P.friction_load(i) = Real(-1);
     const VelocityGradient L = vg.gradient(prm.gradient_correction);
-    const Real lam = plastic_multiplier(sig_i, L.strain_rate(), s_i.el, s_i.yield);
-    SymTensor rate = jaumann_stress_rate(sig_i, L, s_i.el, s_i.yield, lam);
+    const Real lam = plastic_multiplier(s.sig, L.strain_rate(), s.s.el, s.s.yield);
+    SymTensor rate = jaumann_stress_rate(s.sig, L, s.s.el, s.s.yield, lam);
     // A soil particle with no soil neighbour is a loose grain, not continuum: it carries no
     // stress. The rate takes its start-of-step stress to zero over the step. Without this, a
     // particle thrown off the toe kept the stress it had when contact broke (up to 100x the

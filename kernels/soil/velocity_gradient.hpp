@@ -35,6 +35,32 @@ struct VelocityGradientSum {
       }
   }
 
+  // The same neighbour's terms in 2D, for a sum kept elsewhere (a SIMD row's lanes): G_xx, G_xy,
+  // G_yx, G_yy, then M_xx, M_yy, M_xy (M is symmetric: gradW is along r_ij).
+  struct Terms2D {
+    Real t[7];
+  };
+  // (vectors by value: a reference into a SIMD loop's lane kept it from vectorising)
+  KOKKOS_FORCEINLINE_FUNCTION static Terms2D terms_2d(Real V_j, Vec<D> v_ji, Vec<D> r_ij, Vec<D> gradW) {
+    static_assert(D == 2, "2D terms");
+    const Real vx = V_j * v_ji[0], vy = V_j * v_ji[1], rx = V_j * r_ij[0], ry = V_j * r_ij[1];
+    return {{vx * gradW[0], vx * gradW[1], vy * gradW[0], vy * gradW[1], -rx * gradW[0], -ry * gradW[1],
+             -rx * gradW[1]}};
+  }
+
+  // Adds the sums of terms_2d's terms.
+  KOKKOS_FORCEINLINE_FUNCTION void add_terms_2d(const Real* t) {
+    static_assert(D == 2, "2D terms");
+    G[0][0] += t[0];
+    G[0][1] += t[1];
+    G[1][0] += t[2];
+    G[1][1] += t[3];
+    M[0][0] += t[4];
+    M[1][1] += t[5];
+    M[0][1] += t[6];
+    M[1][0] += t[6];
+  }
+
   // L = G M^-1 (corrected) or G; a near-singular M (a particle with too few neighbours to span
   // the space) falls back to the standard form.
   KOKKOS_INLINE_FUNCTION VelocityGradient gradient(bool corrected) const {

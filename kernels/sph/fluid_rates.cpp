@@ -115,7 +115,7 @@ struct FluidRates {
     const auto dWdr_over_r = [&](Real r) GEOSPH_INLINE_LAMBDA { return prm.kernel.template dWdr_over_r_as<K>(r); };
     // the porous law does not vectorise (GCC 12 makes the porosity read a masked load it cannot
     // emulate): its rows take the scalar loop
-    grid.template sum_over_neighbours<N, false, !Porous>(s.x, i, masked, branchy, sum, dWdr_over_r);
+    grid.template sum_over_neighbours<N, false, !Porous && CellGrid<D>::simd_rows>(s.x, i, masked, branchy, sum, dWdr_over_r);
     P.drho(i) = sum[0];
     Vec<D> acc;
     for (int a = 0; a < D; ++a) acc[a] = sum[1 + a];
