@@ -84,6 +84,14 @@ struct SmoothingKernel {
   }
 };
 
+// dW/dr / r of kernel type K as a callable: the factor a neighbour loop computes for the pairs it
+// buffers (CellGrid::for_each_neighbour_with).
+template <int D, KernelType K>
+struct KernelGradientFactor {
+  SmoothingKernel<D> kernel;
+  KOKKOS_FORCEINLINE_FUNCTION Real operator()(Real r) const { return kernel.template dWdr_over_r_as<K>(r); }
+};
+
 // Calls f(std::integral_constant<KernelType, t>{}) (host side, where a pass is launched).
 template <class F>
 decltype(auto) with_kernel_type(KernelType t, F&& f) {

@@ -167,7 +167,7 @@ struct SoilRates {
     w.acc = w.grad = Vec<D>::zero();
     int soil_neighbours = 0;
     VelocityGradientSum<D> vg = VelocityGradientSum<D>::zero();
-    const auto dWdr_over_r = [&](Real r) GEOSPH_INLINE_LAMBDA { return prm.kernel.template dWdr_over_r_as<K>(r); };
+    const KernelGradientFactor<D, K> dWdr_over_r{prm.kernel};
     bool scalar = true;
     if constexpr (SimdRows) {
       if (grid.has_row(i)) {

@@ -112,7 +112,7 @@ struct FluidRates {
     auto branchy = [&](int j, const Vec<D>& r_ij, Real r, Real F, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
       pair<false>(s, j, r_ij, r, true, c, F);
     };
-    const auto dWdr_over_r = [&](Real r) GEOSPH_INLINE_LAMBDA { return prm.kernel.template dWdr_over_r_as<K>(r); };
+    const KernelGradientFactor<D, K> dWdr_over_r{prm.kernel};
     // the porous law does not vectorise (GCC 12 makes the porosity read a masked load it cannot
     // emulate): its rows take the scalar loop
     grid.template sum_over_neighbours<N, false, !Porous && CellGrid<D>::simd_rows>(s.x, i, masked, branchy, sum, dWdr_over_r);
