@@ -8,7 +8,7 @@
 //    depth-averaged (Savage & Hutter 1989) bound with K_a = (1 - sin phi) / (1 + sin phi) = 0.49
 //    and the front's surface slope |dh/dx| <= 0.2 (the final deposit, profile.csv): 0.72 mu g.
 //    The furthest particle is one particle, and a change of the CFL number in its 7th digit moves
-//    its deceleration by up to 10 %: measured 0.88 / 0.91 / 0.98 mu g over three such runs, the
+//    its deceleration by up to 10 %: measured 0.89 / 0.91 / 0.96 mu g over three such runs, the
 //    median gated. The phi = 30 block below is not asserted so: it spreads only 0.13 m, its front
 //    is the collapsing flank (0.66 mu g).
 //  - The first failure surface (the edge of the soil that has moved less than 2 % of H at the
@@ -134,7 +134,7 @@ TEST(SoilCollapse, FrictionStopsTheFrontFailureSurfaceRestAndConstantVolume) {
   const int ke = column(r, "kinetic_energy"), run = column(r, "runout"), area = column(r, "area");
   const double peak = peak_of(r, ke), phi = 19.8, mu_g = std::tan(phi * deg) * 9.81;
   // The furthest particle is one particle: a change of the CFL number in its 7th digit moves its
-  // deceleration by up to 10 % (0.88 / 0.91 / 0.98 mu g), so the gate takes the median of three.
+  // deceleration by up to 10 % (0.89 / 0.91 / 0.96 mu g), so the gate takes the median of three.
   double dk[3] = {front_deceleration(r, column(r, "runout_any")), 0, 0};
   for (int m = 0; m < 2; ++m) {
     const RunResult p = run_soil_case("column_collapse_2d.toml", {"dp=width/40", perturbed_cfl[m]},
@@ -251,8 +251,8 @@ TEST(SoilCollapse, LubeRangeFrictionAngleFollowsLubesLaw) {
 // stress, a periodic axis) against plane strain: cases/column_collapse_3d.toml is the same block as
 // a slab periodic across its depth (8 dp), so at the same spacing and kernel (Wendland C2, the 3D
 // case's) its deposit should be the 2D one up to discretisation. At L/dp = 20 (the 3D run costs
-// ~15 s): runout +4.4 %, height -0.6 %, thickness profiles 11.3 % of the area apart, less than the
-// 2D profile itself changes from L/dp = 20 to 40 (14.6 % with the cubic spline); gates 8 %, 3 % and
+// ~15 s): runout +4.8 %, height -0.6 %, thickness profiles 14.2 % of the area apart, about what the
+// 2D profile itself changes from L/dp = 20 to 40 (12.6 % with the cubic spline); gates 8 %, 3 % and
 // 20 %. The 3D deposit's kinetic energy ends at 1.8e-6 of its peak (after stopping it creeps at
 // 1e-7 to 3e-6 where 2D reaches 1e-9): gate 1e-5.
 TEST(SoilCollapse, PeriodicSlabIn3DMatchesPlaneStrain) {
