@@ -222,8 +222,8 @@ struct CellGrid {
 
   // The SIMD loop behind sum_over_neighbours (a function of its own: the OpenMP reduction needs
   // its accumulators as plain variables). Simdlen8: 8 lanes a vector (GCC otherwise takes 16 for
-  // a law with byte-sized masks, and a row of 24 then runs a third of its entries in the scalar
-  // epilogue: the 2D soil law 5.81 -> 4.77 ms; the 3D fluid law, 7.2 -> 8.2 ms, keeps the default).
+  // a law with byte-sized masks, and a 2D row of ~24 entries then runs a third of them in the
+  // scalar epilogue); the 3D fluid law runs faster with the default (bench/README.md).
   template <int N, bool Coincident, bool Simdlen8 = false, class F>
   KOKKOS_FORCEINLINE_FUNCTION void sum_row(const Vec<D>& xi, int self, F& f, Real (&sum)[N]) const {
     const int* nbr = row_nbr.data() + row_begin(self);
