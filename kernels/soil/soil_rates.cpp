@@ -133,8 +133,7 @@ struct SoilRates {
     const Real F = (keep & soil) ? dW : Real(0);
     const Vec<D> gradW = F * r_ij;
     const Vec<D> v_ij = s.v - load<D>(P.v, j);
-    const Real sxx = P.sigma(j, 0), syy = P.sigma(j, 1), sxy = P.sigma(j, 3);
-    const SymTensor sig_j{sxx, syy, Real(0), sxy, Real(0), Real(0)};
+    const SymTensor sig_j = load_tensor(P.sigma, j);  // (the out-of-plane loads are dead: not gathered)
     c[0] = soil_density_rate(j, v_ij, gradW);
     const Vec<D> f = soil_stress(s, j, sig_j, gradW) + soil_viscous<true>(s, j, v_ij, r_ij, r, gradW);
     c[1] = f[0];
@@ -143,8 +142,8 @@ struct SoilRates {
     GEOSPH_UNROLL
     for (int k = 0; k < 7; ++k) c[3 + k] = t.t[k];
     c[10] = Real(keep & soil);
-    const Real ax = math::fabs(sxy);
-    const bool maybe_tension = math::max(sxx + ax, syy + ax) > Real(0);
+    const Real ax = math::fabs(sig_j.xy);
+    const bool maybe_tension = math::max(sig_j.xx + ax, sig_j.yy + ax) > Real(0);
     c[11] = Real(keep & (wall | (soil & maybe_tension)));
   }
 
