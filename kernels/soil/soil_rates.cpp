@@ -1,5 +1,7 @@
 #include "soil/soil_rates.hpp"
 
+#include <type_traits>
+
 #include "soil/artificial_stress.hpp"
 #include "soil/jaumann_stress_rate.hpp"
 #include "soil/stress_force.hpp"
@@ -167,6 +169,30 @@ struct SoilRates {
     int soil_neighbours = 0;
     VelocityGradientSum<D> vg = VelocityGradientSum<D>::zero();
     const KernelGradientFactor<D, K> dWdr_over_r{prm.kernel};
+    // The scalar loop: every term (All), or after the SIMD rows the walls' and the artificial stress.
+    auto scalar_pass = [&](auto all) GEOSPH_INLINE_LAMBDA {
+      grid.for_each_neighbour_with(s.x, i, dWdr_over_r, [&](int j, const Vec<D>& r_ij, Real r, Real dW) GEOSPH_INLINE_LAMBDA {
+        const int kind_j = P.kind(j);
+        if (kind_j == int(Kind::Fluid)) return;
+        const Vec<D> gradW = dW * r_ij;
+        if (kind_j == int(Kind::Wall)) {
+          wall_pair(s, j, r_ij, r, gradW, drho, vg, w);
+          return;
+        }
+        if constexpr (!decltype(all)::value) {
+          add_tension(s, j, r, gradW, acc);
+        } else {
+          const Vec<D> v_ij = s.v - load<D>(P.v, j);
+          drho += soil_density_rate(j, v_ij, gradW);
+          vg.add(P.vol(j), -v_ij, r_ij, gradW);
+          Vec<D> f = soil_stress(s, j, load_tensor(P.sigma, j), gradW);
+          add_tension(s, j, r, gradW, f);
+          f += soil_viscous<false>(s, j, v_ij, r_ij, r, gradW);
+          acc += f;
+          ++soil_neighbours;
+        }
+      });
+    };
     bool scalar = true;
     if constexpr (SimdRows) {
       if (grid.has_row(i)) {
@@ -181,36 +207,10 @@ struct SoilRates {
         acc[1] = sum[2];
         vg.add_terms_2d(sum + 3);
         soil_neighbours = int(sum[10]);
-        if (sum[11] > Real(0) || s.tension) {  // walls, or the artificial stress
-          grid.for_each_neighbour_with(s.x, i, dWdr_over_r, [&](int j, const Vec<D>& r_ij, Real r, Real dW) GEOSPH_INLINE_LAMBDA {
-            const int kind_j = P.kind(j);
-            if (kind_j == int(Kind::Fluid)) return;
-            const Vec<D> gradW = dW * r_ij;
-            if (kind_j == int(Kind::Wall)) wall_pair(s, j, r_ij, r, gradW, drho, vg, w);
-            else add_tension(s, j, r, gradW, acc);
-          });
-        }
+        if (sum[11] > Real(0) || s.tension) scalar_pass(std::false_type{});  // walls, or the artificial stress
       }
     }
-    if (scalar) {
-      grid.for_each_neighbour_with(s.x, i, dWdr_over_r, [&](int j, const Vec<D>& r_ij, Real r, Real dW) GEOSPH_INLINE_LAMBDA {
-        const int kind_j = P.kind(j);
-        if (kind_j == int(Kind::Fluid)) return;
-        const Vec<D> gradW = dW * r_ij;
-        if (kind_j == int(Kind::Wall)) {
-          wall_pair(s, j, r_ij, r, gradW, drho, vg, w);
-          return;
-        }
-        const Vec<D> v_ij = s.v - load<D>(P.v, j);
-        drho += soil_density_rate(j, v_ij, gradW);
-        vg.add(P.vol(j), -v_ij, r_ij, gradW);
-        Vec<D> f = soil_stress(s, j, load_tensor(P.sigma, j), gradW);
-        add_tension(s, j, r, gradW, f);
-        f += soil_viscous<false>(s, j, v_ij, r_ij, r, gradW);
-        acc += f;
-        ++soil_neighbours;
-      });
-    }
+    if (scalar) scalar_pass(std::true_type{});
     acc += prm.gravity;
     if (prm.damping > Real(0)) acc -= prm.damping * s.v;
     int friction_wall = -1;
