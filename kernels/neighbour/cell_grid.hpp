@@ -276,6 +276,62 @@ struct CellGrid {
     for (int k = 0; k < N; ++k) sum[k] += s[k];
   }
 
+  // As sum_row<N, Coincident, true>, over the row's kept entries only: an AVX-512 pass compacts
+  // the entries inside the support (index, r_ij, r^2) into a buffer, 8 at a time, padded with the
+  // particle itself to whole vectors of 8 (keep = false there), and the SIMD loop runs over the
+  // buffer: its lanes then hold pairs, not the row's skin and padding. Where AVX-512 (double, host)
+  // is missing, sum_row itself (a scalar compaction lost to it).
+  template <int N, bool Coincident, class F>
+  KOKKOS_FORCEINLINE_FUNCTION void sum_row_compact(const Vec<D>& xi, int self, F& f, Real (&sum)[N]) const {
+#if GEOSPH_ROW_COLLECT_SIMD
+    if constexpr (std::is_same<Real, double>::value &&
+                  std::is_same<typename VectorView<D>::array_layout, Kokkos::LayoutRight>::value) {
+      constexpr int cap = 64;  // row entries per pass (a 2D row has ~28)
+      alignas(64) int jb[cap + 8];
+      alignas(64) double rb[D][cap + 8];  // cap + 8 = 72: compact_row_avx512's width
+      alignas(64) double r2b[cap + 8];
+      const int* nbr = row_nbr.data() + row_begin(self);
+      const int end = padded_count(row_count(self));
+      double xi_[D], period[D], half[D];
+      for (int a = 0; a < D; ++a) {
+        xi_[a] = xi[a];
+        period[a] = periodic[a] ? length[a] : 0.0;
+        half[a] = 0.5 * length[a];
+      }
+      double s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;
+      double s8 = 0, s9 = 0, s10 = 0, s11 = 0, s12 = 0, s13 = 0, s14 = 0, s15 = 0;
+      for (int k = 0; k < end; k += cap) {
+        const int stop = end - k < cap ? end : k + cap;
+        const int n = compact_row_avx512<D, Coincident>(xl.data(), nbr, k, stop, xi_, self, period, half, support2,
+                                                        jb, rb, r2b, 0);
+        const int padded = (n + 7) / 8 * 8;
+        for (int m = n; m < padded; ++m) {
+          jb[m] = self;
+          r2b[m] = 0.0;
+          for (int a = 0; a < D; ++a) rb[a][m] = 0.0;
+        }
+        auto entry = [&](int m, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
+          Vec<D> rij;  // components assigned one by one: the vectoriser keeps them in registers
+          rij[0] = rb[0][m];
+          if constexpr (D > 1) rij[1] = rb[1][m];
+          if constexpr (D > 2) rij[2] = rb[2][m];
+          f(jb[m], rij, math::sqrt(r2b[m]), m < n, c);
+        };
+        GEOSPH_ROW_SIMD_8
+        for (int m = 0; m < padded; ++m) {
+          Real c[N];
+          entry(m, c);
+          accumulate<N>(c, s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13, s14, s15);
+        }
+      }
+      const Real s[max_sums] = {s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13, s14, s15};
+      for (int q = 0; q < N; ++q) sum[q] += s[q];
+      return;
+    }
+#endif
+    sum_row<N, Coincident, true>(xi, self, f, sum);
+  }
+
   // Calls f(begin, end) for each contiguous range of `sorted` holding the cells around xi, in
   // the visiting order above.
   template <class F>

@@ -95,6 +95,44 @@ inline int collect_range_avx512(const double* xs, const int* sorted, int begin, 
   }
   return count;
 }
+
+// The kept entries of a Verlet row, 8 at a time: entries [begin, end) of nbr (end - begin a
+// multiple of 8: rows are padded with self) whose minimum-image distance to xi is inside
+// radius2 (and not zero unless Coincident), not self, compressed in row order to j_out, r_out
+// and r2_out from slot n on (each needs 8 slots past what it keeps); returns the new n. Positions
+// x, y(, z) per point at x.
+template <int D, bool Coincident>
+inline int compact_row_avx512(const double* x, const int* nbr, int begin, int end, const double (&xi)[D], int self,
+                              const double (&period)[D], const double (&half)[D], double radius2, int* j_out,
+                              double (*r_out)[72], double* r2_out, int n) {
+  const __m256i self_v = _mm256_set1_epi32(self);
+  const __m512d radius2_v = _mm512_set1_pd(radius2);
+  for (int s = begin; s < end; s += 8) {
+    const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(nbr + s));
+    const __m256i base = _mm256_mullo_epi32(j, _mm256_set1_epi32(D));
+    __m512d d[D];
+    __m512d r2 = _mm512_setzero_pd();
+    for (int a = 0; a < D; ++a) {
+      const __m512d xa =
+          _mm512_mask_i32gather_pd(_mm512_setzero_pd(), __mmask8(0xFF), _mm256_add_epi32(base, _mm256_set1_epi32(a)), x, 8);
+      d[a] = _mm512_sub_pd(_mm512_set1_pd(xi[a]), xa);
+      if (period[a] > 0.0) {  // as sum_row: d - period (d > L/2) + period (d < -L/2)
+        const __m512d L = _mm512_set1_pd(period[a]);
+        const __mmask8 above = _mm512_cmp_pd_mask(d[a], _mm512_set1_pd(half[a]), _CMP_GT_OQ);
+        const __mmask8 below = _mm512_cmp_pd_mask(d[a], _mm512_set1_pd(-half[a]), _CMP_LT_OQ) & __mmask8(~above);
+        d[a] = _mm512_mask_add_pd(_mm512_mask_sub_pd(d[a], above, d[a], L), below, d[a], L);
+      }
+      r2 = a == 0 ? _mm512_mul_pd(d[a], d[a]) : _mm512_fmadd_pd(d[a], d[a], r2);
+    }
+    __mmask8 keep = _mm512_cmp_pd_mask(r2, radius2_v, _CMP_LT_OQ) & _mm256_cmpneq_epi32_mask(j, self_v);
+    if constexpr (!Coincident) keep &= _mm512_cmp_pd_mask(r2, _mm512_setzero_pd(), _CMP_GT_OQ);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(j_out + n), _mm256_maskz_compress_epi32(keep, j));
+    for (int a = 0; a < D; ++a) _mm512_storeu_pd(r_out[a] + n, _mm512_maskz_compress_pd(keep, d[a]));
+    _mm512_storeu_pd(r2_out + n, _mm512_maskz_compress_pd(keep, r2));
+    n += __builtin_popcount(unsigned(keep));
+  }
+  return n;
+}
 #endif
 
 }  // namespace geosph

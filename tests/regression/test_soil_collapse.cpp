@@ -251,8 +251,8 @@ TEST(SoilCollapse, LubeRangeFrictionAngleFollowsLubesLaw) {
 // stress, a periodic axis) against plane strain: cases/column_collapse_3d.toml is the same block as
 // a slab periodic across its depth (8 dp), so at the same spacing and kernel (Wendland C2, the 3D
 // case's) its deposit should be the 2D one up to discretisation. At L/dp = 20 (the 3D run costs
-// ~15 s): runout +4.8 %, height -0.6 %, thickness profiles 14.2 % of the area apart, about what the
-// 2D profile itself changes from L/dp = 20 to 40 (12.6 % with the cubic spline); gates 8 %, 3 % and
+// ~15 s): runout +4.5 %, height -0.6 %, thickness profiles 13.5 % of the area apart, about what the
+// 2D profile itself changes from L/dp = 20 to 40 (14.7 % with the cubic spline); gates 8 %, 3 % and
 // 20 %. The 3D deposit's kinetic energy ends at 1.8e-6 of its peak (after stopping it creeps at
 // 1e-7 to 3e-6 where 2D reaches 1e-9): gate 1e-5.
 TEST(SoilCollapse, PeriodicSlabIn3DMatchesPlaneStrain) {
