@@ -288,7 +288,7 @@ struct CellGrid {
                   std::is_same<typename VectorView<D>::array_layout, Kokkos::LayoutRight>::value) {
       constexpr int cap = 64;  // row entries per pass (a 2D row has ~28)
       alignas(64) int jb[cap + 8];
-      alignas(64) double rb[D][cap + 8];  // cap + 8 = 72: compact_row_avx512's width
+      alignas(64) double rb[D][cap + 8];
       alignas(64) double r2b[cap + 8];
       const int* nbr = row_nbr.data() + row_begin(self);
       const int end = padded_count(row_count(self));
@@ -302,8 +302,8 @@ struct CellGrid {
       double s8 = 0, s9 = 0, s10 = 0, s11 = 0, s12 = 0, s13 = 0, s14 = 0, s15 = 0;
       for (int k = 0; k < end; k += cap) {
         const int stop = end - k < cap ? end : k + cap;
-        const int n = compact_row_avx512<D, Coincident>(xl.data(), nbr, k, stop, xi_, self, period, half, support2,
-                                                        jb, rb, r2b, 0);
+        const int n = compact_row_avx512<D, Coincident, cap + 8>(xl.data(), nbr, k, stop, xi_, self, period, half,
+                                                                 support2, jb, rb, r2b, 0);
         const int padded = (n + 7) / 8 * 8;
         for (int m = n; m < padded; ++m) {
           jb[m] = self;

@@ -99,12 +99,12 @@ inline int collect_range_avx512(const double* xs, const int* sorted, int begin, 
 // The kept entries of a Verlet row, 8 at a time: entries [begin, end) of nbr (end - begin a
 // multiple of 8: rows are padded with self) whose minimum-image distance to xi is inside
 // radius2 (and not zero unless Coincident), not self, compressed in row order to j_out, r_out
-// and r2_out from slot n on (each needs 8 slots past what it keeps); returns the new n. Positions
-// x, y(, z) per point at x.
-template <int D, bool Coincident>
+// (component a in r_out[a], W slots each) and r2_out from slot n on (each needs 8 slots past what
+// it keeps); returns the new n. Positions x, y(, z) per point at x.
+template <int D, bool Coincident, int W>
 inline int compact_row_avx512(const double* x, const int* nbr, int begin, int end, const double (&xi)[D], int self,
                               const double (&period)[D], const double (&half)[D], double radius2, int* j_out,
-                              double (*r_out)[72], double* r2_out, int n) {
+                              double (*r_out)[W], double* r2_out, int n) {
   const __m256i self_v = _mm256_set1_epi32(self);
   const __m512d radius2_v = _mm512_set1_pd(radius2);
   for (int s = begin; s < end; s += 8) {
