@@ -113,8 +113,8 @@ inline int compact_row_avx512(const double* x, const int* nbr, int begin, int en
     __m512d d[D];
     __m512d r2 = _mm512_setzero_pd();
     for (int a = 0; a < D; ++a) {
-      const __m512d xa =
-          _mm512_mask_i32gather_pd(_mm512_setzero_pd(), __mmask8(0xFF), _mm256_add_epi32(base, _mm256_set1_epi32(a)), x, 8);
+      const __m256i at = _mm256_add_epi32(base, _mm256_set1_epi32(a));  // x[j D + a]
+      const __m512d xa = _mm512_mask_i32gather_pd(_mm512_setzero_pd(), __mmask8(0xFF), at, x, 8);
       d[a] = _mm512_sub_pd(_mm512_set1_pd(xi[a]), xa);
       if (period[a] > 0.0) {  // as sum_row: d - period (d > L/2) + period (d < -L/2)
         const __m512d L = _mm512_set1_pd(period[a]);

@@ -38,9 +38,9 @@ void compute_artificial_stress(const Particles<D>& P, const SoilTable& soils) {
 // The soil gather. Scalar: one loop over the neighbours, each law taking its branch (fluid skipped,
 // walls, the artificial stress only where a pair is in tension). SimdRows (2D with Verlet rows, on
 // CPUs one SIMD loop over the row's pairs, compacted first where AVX-512 is there): the soil
-// neighbours' terms but the artificial stress for every lane, masked and branch-free; then, for a particle that has wall neighbours or a neighbour
-// that may be in tension, a scalar pass over the same neighbours adds the walls' terms and the
-// artificial stress. 3D keeps the scalar loop: its SIMD lanes would sum 26 terms.
+// neighbours' terms but the artificial stress for every lane, masked and branch-free; then, for a
+// particle that has wall neighbours or a neighbour that may be in tension, a scalar pass over the
+// same neighbours adds the walls' terms and the artificial stress. 3D keeps the scalar loop: its SIMD lanes would sum 26 terms.
 template <int D, KernelType K>
 struct SoilRates {
   Particles<D> P;
