@@ -28,7 +28,7 @@ struct Porosity {
     } else {
       water = W0 * P.m(i) / P.rho(i);
     }
-    grid.template for_each_neighbour<true>(x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
+    grid.template for_each_neighbour<true, true>(x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
       const int kind_j = P.kind(j);
       const Real W = cp.porosity_kernel.W(r);
       if (kind_j == int(Kind::Wall)) {
@@ -47,7 +47,7 @@ struct Porosity {
     // the part of the support that is neither wall nor air: soil or water fill it
     const Real open = math::max(Real(1) - walls_in, Real(0.25));
     if (!soil_i && solid > Real(0) && soil_fill < open)  // near a soil surface: is it under water?
-      water_grid.template for_each_neighbour<true>(x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
+      water_grid.template for_each_neighbour<true, true>(x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
         if (P.kind(j) == int(Kind::Fluid)) water += cp.porosity_kernel.W(r) * P.m(j) / P.rho(j);
       });
     const Real filled = math::min(open, math::max(soil_fill, water));

@@ -132,11 +132,13 @@ struct CellGrid {
   // (two where a periodic axis 0 wraps).
   // Coincident = true also visits particles at distance 0 (other than self): water and soil
   // carriers of a saturated soil sit on the same lattice points (coupling/).
-  template <bool Coincident = false, class F>
+  // SimdScan = true: the cell scan filters its candidates with AVX-512 where the host has it
+  // (collect_scan_avx512; same pairs in the same order), for passes over grids without rows.
+  template <bool Coincident = false, bool SimdScan = false, class F>
   KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbour(const Vec<D>& xi, int self, F&& f) const {
     const NoFactor none;
     if (self >= 0 && self < rows) for_each_in_row<Coincident>(xi, self, f, none);
-    else scan_cells<Coincident>(xi, self, support2, f, none);
+    else scan_cells<Coincident, SimdScan>(xi, self, support2, f, none);
   }
 
   // As for_each_neighbour, calling f(j, r_ij, r, factor(r)): the factor (a kernel gradient, say)
@@ -369,10 +371,28 @@ struct CellGrid {
     }
   }
 
-  // The cell scan behind for_each_neighbour.
-  template <bool Coincident, class F, class Factor>
+  // The cell scan behind for_each_neighbour. SimdScan: see for_each_neighbour (not the default:
+  // a gather over Verlet rows that also holds the SIMD scan, for particles without rows, ran 3-4 %
+  // slower on its rows, bench/README.md).
+  template <bool Coincident, bool SimdScan = false, class F, class Factor>
   KOKKOS_FORCEINLINE_FUNCTION void scan_cells(const Vec<D>& xi, int self, Real radius2, F& f,
                                               const Factor& factor) const {
+#if GEOSPH_ROW_COLLECT_SIMD
+    if constexpr (SimdScan && std::is_same<Real, double>::value &&
+                  std::is_same<typename VectorView<D>::array_layout, Kokkos::LayoutRight>::value) {
+      alignas(64) int j[scan_cap + 8];
+      alignas(64) double r[D][scan_cap + 8];
+      alignas(64) double r2[scan_cap + 8];
+      const int n = collect_scan_avx512<Coincident>(xi, self, radius2, j, r, r2);
+      if (n >= 0) {
+        Real w[scan_cap];
+        run_laws(f, factor, j, [&](int k, Vec<D>& rij) GEOSPH_INLINE_LAMBDA {
+          for (int a = 0; a < D; ++a) rij[a] = r[a][k];
+        }, r2, w, n);
+        return;
+      }
+    }
+#endif
     Filter<F, Factor> filter(f, factor);
     auto range = [&](int begin, int end) GEOSPH_INLINE_LAMBDA {
       for (int s = begin; s < end; ++s) {
@@ -385,6 +405,33 @@ struct CellGrid {
     for_each_range(xi, range);
     filter.flush();
   }
+
+#if GEOSPH_ROW_COLLECT_SIMD
+  // The cell scan's kept candidates with AVX-512 (double, host): 8 contiguous candidates of xs at a
+  // time, the kept ones (index, r_ij, r^2) compressed in scan order to j, r, r2; returns their
+  // count, or -1 where more than scan_cap are kept (the caller then scans again, scalar). Not
+  // inlined and given only buffers (the law's own sums passed into a scan not inlined kept them
+  // in memory: 10 % slower).
+  static constexpr int scan_cap = D == 3 ? 1024 : 256;  // the coupling supports keep ~100 (2D), ~500 (3D)
+  template <bool Coincident>
+  __attribute__((noinline)) int collect_scan_avx512(const Vec<D>& xi, int self, Real radius2, int* j,
+                                                    double (*r)[scan_cap + 8], double* r2) const {
+    double x[D], period[D], half[D];
+    for (int a = 0; a < D; ++a) {
+      x[a] = xi[a];
+      period[a] = periodic[a] ? length[a] : 0.0;
+      half[a] = 0.5 * length[a];
+    }
+    int n = 0;
+    auto range = [&](int begin, int end) GEOSPH_INLINE_LAMBDA {
+      for (int s = begin; s < end && n <= scan_cap; s += 8)
+        n = filter_block_avx512<D, Coincident, scan_cap + 8>(xs.data(), sorted.data(), s, end - s < 8 ? end - s : 8, x,
+                                                             self, period, half, radius2, j, r, r2, n);
+    };
+    for_each_range(xi, range);
+    return n <= scan_cap ? n : -1;
+  }
+#endif
 
   // The rows' build: the particles j >= lowest other than self within the rows' radius of xi
   // (coincident ones included), in cell-scan order, written to out[0..min(count, cap)) and counted
@@ -446,6 +493,30 @@ struct CellGrid {
     return rij;
   }
 
+  // The pair law f over n buffered pairs (j[k], r_ij from rij_of(k, r_ij), r^2 in r, which
+  // becomes r): the distances first, in a loop of their own, so the square roots run side by side
+  // instead of at the head of each pair law's chain of dependent operations; then the factor
+  // (into w), then f in buffer order.
+  template <class F, class Factor, class Rij>
+  KOKKOS_FORCEINLINE_FUNCTION static void run_laws(F& f, const Factor& factor, const int* j, const Rij& rij_of,
+                                                   Real* r, Real* w, int n) {
+    for (int k = 0; k < n; ++k) r[k] = math::sqrt(r[k]);
+    if constexpr (std::is_same<Factor, NoFactor>::value) {
+      for (int k = 0; k < n; ++k) {
+        Vec<D> rij;
+        rij_of(k, rij);
+        f(j[k], rij, r[k]);
+      }
+    } else {
+      for (int k = 0; k < n; ++k) w[k] = factor(r[k]);
+      for (int k = 0; k < n; ++k) {
+        Vec<D> rij;
+        rij_of(k, rij);
+        f(j[k], rij, r[k], w[k]);
+      }
+    }
+  }
+
   // Candidates pass a branch-free test into a small buffer, and the pair law f runs on the kept
   // ones: whether a candidate is inside the support is close to a coin toss in a moving flow, and
   // mispredicting it costs more than the test.
@@ -466,9 +537,8 @@ struct CellGrid {
       n += keep;
       if (n == GEOSPH_FILTER_BUFFER) flush();
     }
+    // As run_laws, written out: the row loops' gathers ran 7-14 % slower with flush calling it.
     KOKKOS_FORCEINLINE_FUNCTION void flush() {
-      // the distances first, in a loop of their own: the square roots then run side by side
-      // instead of at the head of each pair law's chain of dependent operations
       for (int k = 0; k < n; ++k) r2_[k] = math::sqrt(r2_[k]);
       if constexpr (std::is_same<Factor, NoFactor>::value) {
         for (int k = 0; k < n; ++k) {

@@ -96,6 +96,39 @@ inline int collect_range_avx512(const double* xs, const int* sorted, int begin, 
   return count;
 }
 
+// The cell scan's filter, 8 candidates at a time: candidates s in [begin, begin + n) (n <= 8) of
+// (sorted, xs) inside radius2 of xi (minimum image where period[a] > 0; not at distance zero
+// unless Coincident), not self, appended in order to j_out, r_out (component a in r_out[a]) and
+// r2_out from slot count on (8 slots must be free there); returns the new count.
+template <int D, bool Coincident, int W>
+inline int filter_block_avx512(const double* xs, const int* sorted, int begin, int n, const double (&xi)[D], int self,
+                               const double (&period)[D], const double (&half)[D], double radius2, int* j_out,
+                               double (*r_out)[W], double* r2_out, int count) {
+  const __mmask8 live = __mmask8((1u << n) - 1u);
+  const __m256i j = _mm256_maskz_loadu_epi32(live, sorted + begin);
+  __m512d xc[D];
+  load_components_avx512<D>(xs + std::size_t(begin) * D, n, xc);
+  __m512d d[D];
+  __m512d r2 = _mm512_setzero_pd();
+  for (int a = 0; a < D; ++a) {
+    d[a] = _mm512_sub_pd(_mm512_set1_pd(xi[a]), xc[a]);
+    if (period[a] > 0.0) {  // the scalar minimum_image: d -= L if d > L/2, else d += L if d < -L/2
+      const __m512d L = _mm512_set1_pd(period[a]);
+      const __mmask8 above = _mm512_cmp_pd_mask(d[a], _mm512_set1_pd(half[a]), _CMP_GT_OQ);
+      const __mmask8 below = _mm512_cmp_pd_mask(d[a], _mm512_set1_pd(-half[a]), _CMP_LT_OQ) & __mmask8(~above);
+      d[a] = _mm512_mask_add_pd(_mm512_mask_sub_pd(d[a], above, d[a], L), below, d[a], L);
+    }
+    r2 = a == 0 ? _mm512_mul_pd(d[a], d[a]) : _mm512_fmadd_pd(d[a], d[a], r2);
+  }
+  __mmask8 keep = _mm512_mask_cmp_pd_mask(live, r2, _mm512_set1_pd(radius2), _CMP_LT_OQ) &
+                  _mm256_mask_cmpneq_epi32_mask(live, j, _mm256_set1_epi32(self));
+  if constexpr (!Coincident) keep &= _mm512_cmp_pd_mask(r2, _mm512_setzero_pd(), _CMP_GT_OQ);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(j_out + count), _mm256_maskz_compress_epi32(keep, j));
+  for (int a = 0; a < D; ++a) _mm512_storeu_pd(r_out[a] + count, _mm512_maskz_compress_pd(keep, d[a]));
+  _mm512_storeu_pd(r2_out + count, _mm512_maskz_compress_pd(keep, r2));
+  return count + __builtin_popcount(unsigned(keep));
+}
+
 // The kept entries of a Verlet row, 8 at a time: entries [begin, end) of nbr (end - begin a
 // multiple of 8: rows are padded with self) whose minimum-image distance to xi is inside
 // radius2 (and not zero unless Coincident), not self, compressed in row order to j_out, r_out

@@ -17,14 +17,19 @@ namespace geosph {
 namespace test {  // named: nvcc rejects device lambdas in internal-linkage functions
 
 // Device side (a free function: no device lambdas inside TEST bodies).
-template <int D>
+// SimdScan: the cell scan's AVX-512 filter where the host has it (the coupling passes' scan).
+template <int D, bool SimdScan>
 void gather_neighbours(const CellGrid<D>& g, const VectorView<D>& x, int n, int cap,
-                       const Kokkos::View<int**>& list, const IntView& count) {
+                       const Kokkos::View<int**>& list, const Kokkos::View<Real**[2]>& dist, const IntView& count) {
   Kokkos::parallel_for(
       "geosph::test::gather", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int i) {
         int k = 0;
-        g.for_each_neighbour(load<D>(x, i), i, [&](int j, const Vec<D>&, Real) {
-          if (k < cap) list(i, k) = j;
+        g.template for_each_neighbour<false, SimdScan>(load<D>(x, i), i, [&](int j, const Vec<D>& r_ij, Real r) {
+          if (k < cap) {
+            list(i, k) = j;
+            dist(i, k, 0) = r;
+            dist(i, k, 1) = math::sqrt(dot(r_ij, r_ij));
+          }
           ++k;
         });
         count(i) = k;
@@ -40,10 +45,11 @@ namespace {
 template <int D>
 // lean: the rows get a floor (RowFloor): particles [0, n / 3) of material 0 (the even ones) leave
 // [0, n / 3) out of their rows, the odd ones (material 1) and the rest keep all.
+// simd_scan: the queries take the SIMD cell scan (skin 0 only); support 0.2 gives ~300
+// neighbours a particle in 2D, past that scan's buffer (its scalar fallback then runs).
 void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned seed, double skin = 0,
-                               bool lean = false) {
+                               bool lean = false, bool simd_scan = false, double support = 0.1) {
   const int n = D == 2 ? 1500 : 2500;
-  const double support = 0.1;
   double lo[D], hi[D];
   bool per[D];
   for (int a = 0; a < D; ++a) {
@@ -99,16 +105,20 @@ void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned 
     build_cell_list(g, x, n);
   }
 
-  const int cap = 256;
+  const int cap = 512;
   Kokkos::View<int**> list("list", n, cap);
+  Kokkos::View<Real**[2]> dist("dist", n, cap);
   IntView count("count", n);
-  test::gather_neighbours(g, x, n, cap, list, count);
+  if (simd_scan) test::gather_neighbours<D, true>(g, x, n, cap, list, dist, count);
+  else test::gather_neighbours<D, false>(g, x, n, cap, list, dist, count);
   auto lh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list);
+  auto dh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), dist);
   auto ch = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), count);
 
   long pairs = 0;
   for (int i = 0; i < n; ++i) {
     std::vector<int> expect;
+    std::vector<double> r_expect(n, 0.0);
     for (int j = 0; j < n; ++j) {
       if (j == i) continue;
       if (lean && i < n / 3 && i % 2 == 0 && j < n / 3) continue;
@@ -120,6 +130,7 @@ void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned 
         r2 += d * d;
       }
       if (r2 < support * support) expect.push_back(j);
+      r_expect[j] = std::sqrt(r2);
     }
     ASSERT_LE(ch(i), cap);
     // the visiting key of j around i: (row code, cell along axis 0, index), cells of the positions
@@ -142,6 +153,10 @@ void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned 
     std::stable_sort(expect.begin(), expect.end(), [&](int a, int b) { return key(a) < key(b); });
     const std::vector<int> got(&lh(i, 0), &lh(i, 0) + ch(i));
     ASSERT_EQ(got, expect) << "particle " << i << ": the neighbours, or the order they are visited in";
+    for (int k = 0; k < ch(i); ++k)  // the distance and separation passed with each pair (Real's rounding)
+      for (int c = 0; c < 2; ++c)
+        ASSERT_NEAR(double(dh(i, k, c)), r_expect[got[k]], 8 * double(real_epsilon) * support)
+            << "particle " << i << ", neighbour " << got[k] << (c ? ": |r_ij|" : ": r") << " is not the distance";
     pairs += long(expect.size());
   }
   EXPECT_GT(pairs, 10L * n) << "test too sparse to mean anything";
@@ -160,6 +175,11 @@ TEST(Neighbour, VerletRowsWithFloor2D) { check_against_brute_force<2>(false, fal
 TEST(Neighbour, VerletRowsWithFloor3DPeriodicAll) { check_against_brute_force<3>(false, true, 10, 0.02, true); }
 
 // The rebuild criterion measures displacements through periodic boundaries by the minimum image.
+TEST(Neighbour, SimdScanMatchesBruteForce2D) { check_against_brute_force<2>(false, false, 11, 0, false, true); }
+TEST(Neighbour, SimdScanMatchesBruteForce2DPeriodicX) { check_against_brute_force<2>(true, false, 12, 0, false, true); }
+TEST(Neighbour, SimdScanMatchesBruteForce3DPeriodicAll) { check_against_brute_force<3>(false, true, 13, 0, false, true); }
+TEST(Neighbour, SimdScanPastItsBuffer2D) { check_against_brute_force<2>(false, true, 14, 0, false, true, 0.2); }
+
 TEST(Neighbour, DisplacementIsMinimumImage) {
   const double lo[2] = {0, 0}, hi[2] = {1, 1};
   const bool per[2] = {true, false};
