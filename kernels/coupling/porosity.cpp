@@ -66,12 +66,16 @@ template <int D>
 void compute_porosity(const Particles<D>& P, const CellGrid<D>& grid, const CellGrid<D>& solid_grid,
                       const SoilTable& soils, const FluidTable& fluids, const WallTable& walls,
                       const CouplingParams<D>& cp, bool wet_only) {
+  // Dynamic schedule: the work per particle varies (water near a soil surface scans twice; the
+  // static split left a thread waiting a third of the 3D submerged column's run). Each particle
+  // writes only itself, so the results do not depend on it.
+  using Dynamic = Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>;
   if (P.soil_end() > P.soil_begin())
-    Kokkos::parallel_for("geosph::coupling::porosity_soil", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
+    Kokkos::parallel_for("geosph::coupling::porosity_soil", Dynamic(P.soil_begin(), P.soil_end()),
                          Porosity<D>{P, grid, grid, soils, fluids, walls, cp, wet_only});
   if (!wet_only && P.fluid_end() > P.fluid_begin())
     Kokkos::parallel_for("geosph::coupling::porosity_water",
-                         Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()),
+                         Dynamic(P.fluid_begin(), P.fluid_end()),
                          Porosity<D>{P, solid_grid, grid, soils, fluids, walls, cp, wet_only});
 }
 
