@@ -23,6 +23,15 @@
 namespace geosph {
 
 #if GEOSPH_ROW_COLLECT_SIMD
+// One axis of 8 separations d on a periodic axis of length L, as the scalar minimum_image:
+// d - L where d > L/2, else d + L where d < -L/2.
+inline __m512d minimum_image_avx512(__m512d d, double L, double half) {
+  const __m512d Lv = _mm512_set1_pd(L);
+  const __mmask8 above = _mm512_cmp_pd_mask(d, _mm512_set1_pd(half), _CMP_GT_OQ);
+  const __mmask8 below = _mm512_cmp_pd_mask(d, _mm512_set1_pd(-half), _CMP_LT_OQ) & __mmask8(~above);
+  return _mm512_mask_add_pd(_mm512_mask_sub_pd(d, above, d, Lv), below, d, Lv);
+}
+
 // Component a of 8 consecutive points stored x, y(, z) per point at p (n of them valid): D
 // contiguous (masked) loads and lane permutes, cheaper than strided gathers.
 template <int D>
@@ -68,12 +77,7 @@ inline int collect_range_avx512(const double* xs, const int* sorted, int begin, 
     __m512d r2 = _mm512_setzero_pd();
     for (int a = 0; a < D; ++a) {
       __m512d d = _mm512_sub_pd(_mm512_set1_pd(xi[a]), xc[a]);
-      if (period[a] > 0.0) {  // the scalar minimum_image: d -= L if d > L/2, else d += L if d < -L/2
-        const __m512d L = _mm512_set1_pd(period[a]);
-        const __mmask8 above = _mm512_cmp_pd_mask(d, _mm512_set1_pd(half[a]), _CMP_GT_OQ);
-        const __mmask8 below = _mm512_cmp_pd_mask(d, _mm512_set1_pd(-half[a]), _CMP_LT_OQ) & __mmask8(~above);
-        d = _mm512_mask_add_pd(_mm512_mask_sub_pd(d, above, d, L), below, d, L);
-      }
+      if (period[a] > 0.0) d = minimum_image_avx512(d, period[a], half[a]);
       r2 = a == 0 ? _mm512_mul_pd(d, d) : _mm512_fmadd_pd(d, d, r2);
     }
     const __mmask8 keep = _mm512_mask_cmp_pd_mask(live, r2, radius2_v, _CMP_LT_OQ) &
@@ -112,12 +116,7 @@ inline int filter_block_avx512(const double* xs, const int* sorted, int begin, i
   __m512d r2 = _mm512_setzero_pd();
   for (int a = 0; a < D; ++a) {
     d[a] = _mm512_sub_pd(_mm512_set1_pd(xi[a]), xc[a]);
-    if (period[a] > 0.0) {  // the scalar minimum_image: d -= L if d > L/2, else d += L if d < -L/2
-      const __m512d L = _mm512_set1_pd(period[a]);
-      const __mmask8 above = _mm512_cmp_pd_mask(d[a], _mm512_set1_pd(half[a]), _CMP_GT_OQ);
-      const __mmask8 below = _mm512_cmp_pd_mask(d[a], _mm512_set1_pd(-half[a]), _CMP_LT_OQ) & __mmask8(~above);
-      d[a] = _mm512_mask_add_pd(_mm512_mask_sub_pd(d[a], above, d[a], L), below, d[a], L);
-    }
+    if (period[a] > 0.0) d[a] = minimum_image_avx512(d[a], period[a], half[a]);
     r2 = a == 0 ? _mm512_mul_pd(d[a], d[a]) : _mm512_fmadd_pd(d[a], d[a], r2);
   }
   __mmask8 keep = _mm512_mask_cmp_pd_mask(live, r2, _mm512_set1_pd(radius2), _CMP_LT_OQ) &
@@ -149,12 +148,7 @@ inline int compact_row_avx512(const double* x, const int* nbr, int begin, int en
       const __m256i at = _mm256_add_epi32(base, _mm256_set1_epi32(a));  // x[j D + a]
       const __m512d xa = _mm512_mask_i32gather_pd(_mm512_setzero_pd(), __mmask8(0xFF), at, x, 8);
       d[a] = _mm512_sub_pd(_mm512_set1_pd(xi[a]), xa);
-      if (period[a] > 0.0) {  // as sum_row: d - period (d > L/2) + period (d < -L/2)
-        const __m512d L = _mm512_set1_pd(period[a]);
-        const __mmask8 above = _mm512_cmp_pd_mask(d[a], _mm512_set1_pd(half[a]), _CMP_GT_OQ);
-        const __mmask8 below = _mm512_cmp_pd_mask(d[a], _mm512_set1_pd(-half[a]), _CMP_LT_OQ) & __mmask8(~above);
-        d[a] = _mm512_mask_add_pd(_mm512_mask_sub_pd(d[a], above, d[a], L), below, d[a], L);
-      }
+      if (period[a] > 0.0) d[a] = minimum_image_avx512(d[a], period[a], half[a]);
       r2 = a == 0 ? _mm512_mul_pd(d[a], d[a]) : _mm512_fmadd_pd(d[a], d[a], r2);
     }
     __mmask8 keep = _mm512_cmp_pd_mask(r2, radius2_v, _CMP_LT_OQ) & _mm256_cmpneq_epi32_mask(j, self_v);
