@@ -36,6 +36,19 @@ struct AdamiWall {
     bool reach = !(w < grid.rows);
     for (std::size_t k = reach ? 0 : grid.row_begin(w), end = reach ? 0 : grid.row_end(w); k < end && !reach; ++k)
       reach = P.kind(grid.row_nbr(k)) != int(Kind::Wall);
+    // Soil sub-steps scan a grid of walls and soil without rows. A wall whose cells hold no soil
+    // (storage order: soil indices follow the walls') gets sigma = 0 and vg_soil = v_w whatever
+    // its wall neighbours give the normal, so its scan is skipped too; the test reads indices
+    // only, no positions.
+    if (reach && soil_only) {
+      const int soil = P.soil_begin();
+      bool any = false;
+      auto soil_in = [&](int begin, int end) GEOSPH_INLINE_LAMBDA {
+        for (int s = begin; s < end; ++s) any |= grid.sorted(s) >= soil;
+      };
+      grid.for_each_range(x_w, soil_in);
+      reach = any;
+    }
     if (reach) grid.for_each_neighbour(x_w, w, [&](int j, const Vec<D>& r_wj, Real r) GEOSPH_INLINE_LAMBDA {
       const int kind_j = P.kind(j);
       if (kind_j == int(Kind::Wall)) {

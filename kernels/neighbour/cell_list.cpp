@@ -12,12 +12,23 @@ void counting_sort(const IntView& keys, int n, int nbins, const IntView& offsets
   Kokkos::parallel_for(
       "geosph::neighbour::count", Kokkos::RangePolicy<>(0, n),
       KOKKOS_LAMBDA(int i) { Kokkos::atomic_add(&counts(keys(i)), 1); });
+  // The scan runs over blocks of bins: a grid much larger than its particles (a flume's soil
+  // grid: 65 k cells for 3.4 k particles) spent most of its build in the scan's per-bin calls.
+  constexpr int block = 32;
   Kokkos::parallel_scan(
-      "geosph::neighbour::scan", Kokkos::RangePolicy<>(0, nbins),
-      KOKKOS_LAMBDA(int b, int& running, bool final) {
-        if (final) offsets(b) = running;
-        running += counts(b);
-        if (final && b == nbins - 1) offsets(nbins) = running;
+      "geosph::neighbour::scan", Kokkos::RangePolicy<>(0, (nbins + block - 1) / block),
+      KOKKOS_LAMBDA(int k, int& running, bool final) {
+        const int b0 = k * block, b1 = b0 + block < nbins ? b0 + block : nbins;
+        int r = running;
+        if (final)
+          for (int b = b0; b < b1; ++b) {
+            offsets(b) = r;
+            r += counts(b);
+          }
+        else
+          for (int b = b0; b < b1; ++b) r += counts(b);
+        running = r;
+        if (final && b1 == nbins) offsets(nbins) = r;
       });
   Kokkos::deep_copy(Kokkos::subview(counts, Kokkos::make_pair(0, nbins)), 0);
   Kokkos::parallel_for(

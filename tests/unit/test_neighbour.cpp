@@ -197,12 +197,13 @@ TEST(Neighbour, DisplacementIsMinimumImage) {
   EXPECT_NEAR(double(max_displacement2(g, x, x0, 2)), 0.003 * 0.003, 2e-4 * 0.003 * 0.003);
 }
 
-// The counting sort lists indices by key, ascending inside a key (deterministic order).
-TEST(Neighbour, CountingSortIsStable) {
-  const int n = 5000, nbins = 37;
+// The counting sort lists indices by key, ascending inside a key (deterministic order), and
+// offsets(b) is the number of keys below b: dense bins, and a sparse grid (most bins empty, the
+// bins not a whole number of the scan's blocks), as a flume's soil grid is.
+void check_counting_sort(int n, int nbins, unsigned seed) {
   IntView keys("keys", n), order("order", n), offsets("offsets", nbins + 1), counts("counts", nbins);
   auto kh = Kokkos::create_mirror_view(keys);
-  std::mt19937 rng(7);
+  std::mt19937 rng(seed);
   for (int i = 0; i < n; ++i) kh(i) = int(rng() % nbins);
   Kokkos::deep_copy(keys, kh);
   counting_sort(keys, n, nbins, offsets, order, counts);
@@ -212,8 +213,15 @@ TEST(Neighbour, CountingSortIsStable) {
   for (int i = 0; i < n; ++i) expect[i] = i;
   std::stable_sort(expect.begin(), expect.end(), [&](int a, int b) { return kh(a) < kh(b); });
   for (int k = 0; k < n; ++k) ASSERT_EQ(oh(k), expect[k]) << "slot " << k;
-  EXPECT_EQ(fh(nbins), n);
+  std::vector<int> below(nbins + 1, 0);
+  for (int i = 0; i < n; ++i) ++below[kh(i) + 1];
+  for (int b = 0; b < nbins; ++b) below[b + 1] += below[b];
+  for (int b = 0; b <= nbins; ++b) ASSERT_EQ(fh(b), below[b]) << "bin " << b;
 }
+
+TEST(Neighbour, CountingSortIsStable) { check_counting_sort(5000, 37, 7); }
+
+TEST(Neighbour, CountingSortOfASparseGrid) { check_counting_sort(300, 20011, 11); }
 
 }  // namespace
 }  // namespace geosph
