@@ -8,13 +8,13 @@ namespace geosph {
 
 void counting_sort(const IntView& keys, int n, int nbins, const IntView& offsets,
                    const IntView& order, const IntView& counts) {
+  constexpr int block = 32;  // bins per call of the scan and the in-bin sort
   Kokkos::deep_copy(Kokkos::subview(counts, Kokkos::make_pair(0, nbins)), 0);
   Kokkos::parallel_for(
       "geosph::neighbour::count", Kokkos::RangePolicy<>(0, n),
       KOKKOS_LAMBDA(int i) { Kokkos::atomic_add(&counts(keys(i)), 1); });
   // The scan runs over blocks of bins: a grid much larger than its particles (a flume's soil
   // grid: 65 k cells for 3.4 k particles) spent most of its build in the scan's per-bin calls.
-  constexpr int block = 32;
   Kokkos::parallel_scan(
       "geosph::neighbour::scan", Kokkos::RangePolicy<>(0, (nbins + block - 1) / block),
       KOKKOS_LAMBDA(int k, int& running, bool final) {
@@ -37,17 +37,22 @@ void counting_sort(const IntView& keys, int n, int nbins, const IntView& offsets
         const int slot = Kokkos::atomic_fetch_add(&counts(b), 1);
         order(offsets(b) + slot) = i;
       });
+  // Blocks of bins again: a block with no particle is one test.
   Kokkos::parallel_for(
-      "geosph::neighbour::sort_bins", Kokkos::RangePolicy<>(0, nbins), KOKKOS_LAMBDA(int b) {
-        const int begin = offsets(b), end = offsets(b + 1);
-        for (int s = begin + 1; s < end; ++s) {  // insertion sort: bins hold a few particles
-          const int v = order(s);
-          int t = s - 1;
-          while (t >= begin && order(t) > v) {
-            order(t + 1) = order(t);
-            --t;
+      "geosph::neighbour::sort_bins", Kokkos::RangePolicy<>(0, (nbins + block - 1) / block), KOKKOS_LAMBDA(int k) {
+        const int b0 = k * block, b1 = b0 + block < nbins ? b0 + block : nbins;
+        if (offsets(b1) == offsets(b0)) return;
+        for (int b = b0; b < b1; ++b) {
+          const int begin = offsets(b), end = offsets(b + 1);
+          for (int s = begin + 1; s < end; ++s) {  // insertion sort: bins hold a few particles
+            const int v = order(s);
+            int t = s - 1;
+            while (t >= begin && order(t) > v) {
+              order(t + 1) = order(t);
+              --t;
+            }
+            order(t + 1) = v;
           }
-          order(t + 1) = v;
         }
       });
 }
