@@ -27,7 +27,7 @@ struct FluidRates {
   // The particle's own state, read once.
   struct Self {
     Vec<D> x, v;
-    Real rho, p, inv_rho, n;
+    Real rho, p, inv_rho, n, rho_true;  // rho_true: rho / n (porous)
     int mat;
     FluidMaterial f;
     DiffusionCoefficients diff;
@@ -69,8 +69,9 @@ struct FluidRates {
       const Real porosity_j = P.porosity(j);
       n_j = fluid ? porosity_j : Real(1);
     }
-    const Real t = Porous ? s.n * density_diffusion_term(s.diff, prm.gravity, s.rho / s.n, rho_j / n_j,
-                                                          m_j * inv_rho_j, r_ij, F)
+    // water away from soil has n = 1 exactly: the branch skips a division a pair there (same value)
+    const Real t = Porous ? s.n * density_diffusion_term(s.diff, prm.gravity, s.rho_true,
+                                                          n_j == Real(1) ? rho_j : rho_j / n_j, m_j * inv_rho_j, r_ij, F)
                           : density_diffusion_term(s.diff, prm.gravity, s.rho, rho_j, m_j * inv_rho_j, r_ij, F);
     const Real t_on = prm.diffusion == DensityDiffusion::None ? Real(0) : t;
     d += wall ? Real(0) : t_on;
@@ -104,6 +105,7 @@ struct FluidRates {
     s.f = fluids(s.mat);
     s.diff = diffusion_coefficients(prm, s.f);
     s.n = Porous ? P.porosity(i) : Real(1);
+    s.rho_true = s.rho / s.n;
     Real sum[N] = {};
     for (int a = 0; a < D; ++a) sum[1 + a] = prm.gravity[a];
     auto masked = [&](int j, const Vec<D>& r_ij, Real r, bool keep, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
