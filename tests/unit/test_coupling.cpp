@@ -1,9 +1,12 @@
 // Soil-water coupling kernels (coupling/): the drag laws' limits, and momentum bookkeeping of the
 // interaction passes on a saturated column (issue 13 test 6): the forces the carriers receive and
-// the forces spread to the water sum to zero to rounding, with explicit and with implicit drag.
+// the forces spread to the water sum to zero to rounding, with explicit and with implicit drag;
+// and the walls' soil state in the multi-rate soil sub-steps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -80,6 +83,47 @@ void check_momentum(const std::string& integration) {
 
 TEST(CouplingMomentum, ExplicitDragSumsToZero) { check_momentum("explicit"); }
 TEST(CouplingMomentum, ImplicitDragSumsToZero) { check_momentum("implicit"); }
+
+// The soil sub-steps extrapolate the soil's stress to the walls (Adami): walls with soil just beside
+// them carry its compression, walls away from it none and their own velocity as the soil's ghost
+// velocity (the sub-steps skip those walls' scans: AdamiWall). Landslide case 1 at a coarse
+// spacing, after one multi-rate step (the walls' soil fields are the last sub-step's); near and
+// far are measured with a margin against the sub-step's own positions; the ghost velocity is
+// checked on the walls at rest.
+TEST(CouplingWalls, SubStepWallsCarrySoilStressOnlyBesideSoil) {
+  Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml", {"dp=0.008"});
+  Simulation<2> sim(c);
+  sim.initialise();
+  sim.advance(sim.next_dt());
+  ASSERT_GT(sim.last_substeps(), 1);
+  const Particles<2>& P = sim.particle_views();
+  const double support = std::sqrt(double(sim.grid().support2));
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.x);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.v);
+  auto vg = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.vg_soil);
+  auto sigma = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.sigma);
+  int near = 0, far = 0;
+  for (int w = 0; w < P.n_wall; ++w) {
+    double d2 = 1e300;
+    for (int j = P.soil_begin(); j < P.soil_end(); ++j)
+      d2 = std::min(d2, std::pow(x(w, 0) - x(j, 0), 2) + std::pow(x(w, 1) - x(j, 1), 2));
+    const double d = std::sqrt(d2), mean = (sigma(w, 0) + sigma(w, 1) + sigma(w, 2)) / 3;
+    if (d > 1.5 * support) {
+      ++far;
+      for (int k = 0; k < 6; ++k) ASSERT_EQ(sigma(w, k), 0) << "wall " << w << " component " << k;
+      // (the gate moves: its velocity now is the step's end's, vg_soil the last sub-step's)
+      if (v(w, 0) == 0 && v(w, 1) == 0) {
+        for (int a = 0; a < 2; ++a) ASSERT_EQ(vg(w, a), 0) << "wall " << w;
+      }
+    } else if (d < 0.5 * support) {
+      ++near;
+      EXPECT_LT(mean, 0) << "wall " << w << " beside soil carries no compression";
+    }
+  }
+  std::printf("%d walls: %d beside soil, %d away from it (%d sub-steps)\n", P.n_wall, near, far, sim.last_substeps());
+  EXPECT_GT(near, 5);
+  EXPECT_GT(far, 10 * near);
+}
 
 }  // namespace
 }  // namespace geosph
