@@ -59,13 +59,17 @@ void BM_Reorder(benchmark::State& state) {
   state.counters["particles"] = P.n;
 }
 
-template <int D>
+// The water gather (in 2D on AVX-512 hosts the SIMD lanes across particles, sph/fluid_lanes.hpp);
+// BM_FluidRatesScalar: the scalar gather it replaces there.
+template <int D, bool Lanes = true>
 void BM_FluidRates(benchmark::State& state) {
   auto sim = dam_break<D>(int(state.range(0)));
   auto& P = sim->particle_views();
   const double pairs = fluid_interactions(*sim);
+  FluidScratch scratch;
+  scratch.lanes = Lanes;
   for (auto _ : state) {
-    compute_fluid_rates(P, sim->grid(), sim->fluid_table(), sim->wall_table(), sim->sph_params());
+    compute_fluid_rates(P, sim->grid(), sim->fluid_table(), sim->wall_table(), sim->sph_params(), scratch);
     Kokkos::fence();
   }
   state.SetItemsProcessed(state.iterations() * (P.n - P.n_wall));
@@ -105,6 +109,9 @@ BENCHMARK_TEMPLATE(BM_NeighbourBuild, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_VerletRows, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_Reorder, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_FluidRates, 2) GEOSPH_SIZES_2D;
+template <int D>
+void BM_FluidRatesScalar(benchmark::State& state) { BM_FluidRates<D, false>(state); }
+BENCHMARK_TEMPLATE(BM_FluidRatesScalar, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_AdamiWalls, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_FullStep, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_NeighbourBuild, 3) GEOSPH_SIZES_3D;

@@ -160,6 +160,31 @@ inline int compact_row_avx512(const double* x, const int* nbr, int begin, int en
   }
   return n;
 }
+
+// Rows rec[l][0..8) of 8 records transposed: out[f * 8 + l] = rec[l][f] (8 loads, 24 permutes:
+// cheaper than 8 gathers of 8 on Zen 4). The zero-masked forms with every lane kept: the plain
+// ones start from an undefined register, which GCC 12 reports as maybe uninitialised.
+inline void transpose_8x8_avx512(const double* const (&rec)[8], double* out) {
+  constexpr __mmask8 all = 0xFF;
+  __m512d r[8], t[8], u[8];
+  for (int l = 0; l < 8; ++l) r[l] = _mm512_loadu_pd(rec[l]);
+  for (int q = 0; q < 4; ++q) {  // t[2q]: fields 0 2 4 6 of rows 2q, 2q+1 interleaved; t[2q+1]: 1 3 5 7
+    t[2 * q] = _mm512_maskz_unpacklo_pd(all, r[2 * q], r[2 * q + 1]);
+    t[2 * q + 1] = _mm512_maskz_unpackhi_pd(all, r[2 * q], r[2 * q + 1]);
+  }
+  const __m512i lo = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0), hi = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
+  for (int h = 0; h < 2; ++h) {  // rows 4h..4h+3: u[4h + f'] holds fields f', f' + 4 (f' = 0, 2, 1, 3)
+    u[4 * h + 0] = _mm512_permutex2var_pd(t[4 * h], lo, t[4 * h + 2]);      // fields 0, 4
+    u[4 * h + 1] = _mm512_permutex2var_pd(t[4 * h], hi, t[4 * h + 2]);      // fields 2, 6
+    u[4 * h + 2] = _mm512_permutex2var_pd(t[4 * h + 1], lo, t[4 * h + 3]);  // fields 1, 5
+    u[4 * h + 3] = _mm512_permutex2var_pd(t[4 * h + 1], hi, t[4 * h + 3]);  // fields 3, 7
+  }
+  const int field[4] = {0, 2, 1, 3};
+  for (int q = 0; q < 4; ++q) {
+    _mm512_store_pd(out + 8 * field[q], _mm512_maskz_shuffle_f64x2(all, u[q], u[4 + q], 0x44));
+    _mm512_store_pd(out + 8 * (field[q] + 4), _mm512_maskz_shuffle_f64x2(all, u[q], u[4 + q], 0xEE));
+  }
+}
 #endif
 
 }  // namespace geosph

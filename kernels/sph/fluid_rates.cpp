@@ -1,139 +1,54 @@
 #include "sph/fluid_rates.hpp"
 
-#include "sph/artificial_viscosity.hpp"
-#include "sph/continuity.hpp"
-#include "sph/density_diffusion.hpp"
-#include "sph/pressure_force.hpp"
+#include <string>
+#include <type_traits>
+
+#include "sph/fluid_gather.hpp"
+#include "sph/fluid_lanes.hpp"
 
 namespace geosph {
 
-// Porous = true in a coupled case: rho is the superficial density rho~ = n rho_w (seed 003 eq 3),
-// which the continuity equation carries and the pressure term divides by (-grad p / rho~, eq 4);
-// the density diffusion acts on the true density rho~ / n, so it does not smear the porosity
-// step at a soil surface. Soil particles are not water: the fluid skips them (coupling/ passes
-// the forces between the phases), and sieve walls, which stop soil only. The pressure gradient the
-// water felt is kept (grad_p): the carriers interpolate it, so both phases see one gradient.
-// OneFluid = true where the case has one fluid material and no sieve wall (most cases): the
-// neighbour's material, and the two table reads it keys, are then not read (3 of the 16 values
-// the 3D SIMD rows gather a lane). K: the smoothing kernel's type.
-template <int D, bool Porous, bool OneFluid, KernelType K>
-struct FluidRates {
-  Particles<D> P;
-  CellGrid<D> grid;
-  FluidTable fluids;
-  WallTable walls;
-  SphParams<D> prm;
+// Whether the water gather runs as SIMD lanes across particles (sph/fluid_lanes.hpp): 2D, host
+// AVX-512 in double, one fluid without sieve walls or soil, and a Verlet row for every particle.
+template <int D>
+bool fluid_lanes(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids, const SphParams<D>& prm,
+                 const FluidScratch& scratch) {
+#if GEOSPH_ROW_COLLECT_SIMD
+  return D == 2 && scratch.lanes && !P.coupling_fields && fluids.extent(0) == 1 && !prm.sieve_walls &&
+         grid.rows >= P.n;
+#else
+  return false;
+#endif
+}
 
-  // The particle's own state, read once.
-  struct Self {
-    Vec<D> x, v;
-    Real rho, p, inv_rho, n, rho_true;  // rho_true: rho / n (porous)
-    int mat;
-    FluidMaterial f;
-    DiffusionCoefficients diff;
-  };
-
-  // Summed terms: the density rate, the acceleration and (porous) its pressure part.
-  static constexpr int N = Porous ? 1 + 2 * D : 1 + D;
-
-  // Everything neighbour j adds to particle i, written to c (nothing from soil or a sieve wall).
-  // Masked (a SIMD row): zero unless keep, every load unconditional and every choice a select,
-  // a skipped neighbour being a zero kernel gradient, which every term is proportional to.
-  // Otherwise (keep is true) skipped neighbours return early: the scalar loop runs faster with
-  // the branches (2D fluid gather 4.3 ms masked against 3.5 ms, bench/README.md).
-  // F_given: the kernel gradient factor, when the neighbour loop computed it (the scalar loop).
-  template <bool Masked>
-  KOKKOS_FORCEINLINE_FUNCTION void pair(const Self& s, int j, const Vec<D>& r_ij, Real r, bool keep,
-                                        Real (&c)[N], Real F_given = Real(0)) const {
-    const int kind_j = P.kind(j), mat_j = OneFluid ? s.mat : P.mat(j);
-    const bool wall = kind_j == int(Kind::Wall), fluid = kind_j == int(Kind::Fluid);
-    Real F = Masked ? prm.kernel.template dWdr_over_r_as<K>(r) : F_given;
-    if constexpr (Masked && OneFluid) {
-      F = (keep & (fluid | wall)) ? F : Real(0);
-    } else if constexpr (Masked) {
-      // read for every neighbour (the wall table has at least one entry, Simulation sees to it)
-      const int sieve = walls(wall ? mat_j : 0).sieve;
-      F = (keep & (fluid | (wall & (sieve == 0)))) ? F : Real(0);
-    } else if (!fluid && !(wall && !(!OneFluid && prm.sieve_walls && walls(mat_j).sieve))) {
-      for (int k = 0; k < N; ++k) c[k] = 0;
-      return;
-    }
-    const Vec<D> gradW = F * r_ij;
-    const Real m_j = P.m(j), rho_j = P.rho(j), inv_rho_j = Real(1) / rho_j;
-    // continuity uses the wall's own velocity, viscosity the Adami-extrapolated one
-    const Vec<D> v_j = load<D>(P.v, j);
-    Real d = continuity_term(m_j, s.v - v_j, gradW);
-    const Real c_j = OneFluid ? s.f.c0 : fluids(fluid ? mat_j : s.mat).c0;
-    Real n_j = 1;
-    if constexpr (Porous) {
-      const Real porosity_j = P.porosity(j);
-      n_j = fluid ? porosity_j : Real(1);
-    }
-    // water away from soil has n = 1 exactly: the branch skips a division a pair there (same value)
-    const Real t = Porous ? s.n * density_diffusion_term(s.diff, prm.gravity, s.rho_true,
-                                                          n_j == Real(1) ? rho_j : rho_j / n_j, m_j * inv_rho_j, r_ij, F)
-                          : density_diffusion_term(s.diff, prm.gravity, s.rho, rho_j, m_j * inv_rho_j, r_ij, F);
-    const Real t_on = prm.diffusion == DensityDiffusion::None ? Real(0) : t;
-    d += wall ? Real(0) : t_on;
-    const Vec<D> ap = pressure_acceleration(m_j, s.p, P.p(j), s.inv_rho * inv_rho_j, gradW);
-    Vec<D> vg_j;
-    if constexpr (Masked) {
-      const Vec<D> vw_j = load<D>(P.vg, j);
-      GEOSPH_UNROLL
-      for (int a = 0; a < D; ++a) vg_j[a] = wall ? vw_j[a] : v_j[a];
-    } else {
-      for (int a = 0; a < D; ++a) vg_j[a] = wall ? P.vg(j, a) : v_j[a];
-    }
-    const Vec<D> av = viscous_acceleration<D, true>(prm, m_j, Real(0.5) * (s.f.c0 + c_j), Real(0.5) * (s.rho + rho_j),
-                                           s.v - vg_j, r_ij, r, gradW);
-    c[0] = d;
-    GEOSPH_UNROLL
-    for (int a = 0; a < D; ++a) {
-      c[1 + a] = ap[a] + av[a];
-      if constexpr (Porous) c[1 + D + a] = ap[a];
-    }
-  }
-
-  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
-    Self s;
-    s.x = load<D>(P.x, i);
-    s.v = load<D>(P.v, i);
-    s.rho = P.rho(i);
-    s.p = P.p(i);
-    s.inv_rho = Real(1) / s.rho;
-    s.mat = P.mat(i);
-    s.f = fluids(s.mat);
-    s.diff = diffusion_coefficients(prm, s.f);
-    s.n = Porous ? P.porosity(i) : Real(1);
-    s.rho_true = s.rho / s.n;
-    Real sum[N] = {};
-    for (int a = 0; a < D; ++a) sum[1 + a] = prm.gravity[a];
-    auto masked = [&](int j, const Vec<D>& r_ij, Real r, bool keep, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
-      pair<true>(s, j, r_ij, r, keep, c);
-    };
-    auto branchy = [&](int j, const Vec<D>& r_ij, Real r, Real F, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
-      pair<false>(s, j, r_ij, r, true, c, F);
-    };
-    const KernelGradientFactor<D, K> dWdr_over_r{prm.kernel};
-    // the porous law does not vectorise (GCC 12 makes the porosity read a masked load it cannot
-    // emulate): its rows take the scalar loop
-    grid.template sum_over_neighbours<N, false, !Porous && CellGrid<D>::simd_rows>(s.x, i, masked, branchy, sum, dWdr_over_r);
-    P.drho(i) = sum[0];
-    Vec<D> acc;
-    for (int a = 0; a < D; ++a) acc[a] = sum[1 + a];
-    store<D>(P.a, i, acc);
-    if constexpr (Porous) {
-      Vec<D> pacc;
-      for (int a = 0; a < D; ++a) pacc[a] = sum[1 + D + a];
-      store<D>(P.grad_p, i, -s.rho * pacc);
-    }
-  }
-};
+#if GEOSPH_ROW_COLLECT_SIMD
+void launch_fluid_lanes(const Particles<2>& P, const CellGrid<2>& grid, const FluidTable& fluids,
+                        const WallTable& walls, const SphParams<2>& prm, FluidScratch& scratch) {
+  if (int(scratch.records.extent(0)) < P.n)  // allocation only when the particles outgrow it
+    scratch.records = PackView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::fluid_records")),
+                               P.capacity());
+  fill_fluid_records(P, scratch.records);
+  with_kernel_type(prm.kernel.type, [&](auto kernel) {
+    constexpr KernelType K = decltype(kernel)::value;
+    const FluidLanes<K> f{{P, grid, fluids, walls, prm}, scratch.records};
+    const int blocks = (P.fluid_end() - P.fluid_begin() + FluidLanes<K>::L - 1) / FluidLanes<K>::L;
+    Kokkos::parallel_for("geosph::sph::fluid_rates_lanes", Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(0, blocks), f);
+  });
+}
+void launch_fluid_lanes(const Particles<3>&, const CellGrid<3>&, const FluidTable&, const WallTable&,
+                        const SphParams<3>&, FluidScratch&) {}
+#endif
 
 template <int D>
 void compute_fluid_rates(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids,
-                         const WallTable& walls, const SphParams<D>& prm) {
+                         const WallTable& walls, const SphParams<D>& prm, FluidScratch& scratch) {
   if (P.fluid_end() <= P.fluid_begin()) return;
+#if GEOSPH_ROW_COLLECT_SIMD
+  if (fluid_lanes(P, grid, fluids, prm, scratch)) {
+    launch_fluid_lanes(P, grid, fluids, walls, prm, scratch);
+    return;
+  }
+#endif
   // Dynamic schedule: work per particle varies (free surface, walls); results do not depend on it
   // because each particle writes only itself.
   const Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>> range(P.fluid_begin(), P.fluid_end());
@@ -150,8 +65,8 @@ void compute_fluid_rates(const Particles<D>& P, const CellGrid<D>& grid, const F
 }
 
 template void compute_fluid_rates<2>(const Particles<2>&, const CellGrid<2>&, const FluidTable&,
-                                     const WallTable&, const SphParams<2>&);
+                                     const WallTable&, const SphParams<2>&, FluidScratch&);
 template void compute_fluid_rates<3>(const Particles<3>&, const CellGrid<3>&, const FluidTable&,
-                                     const WallTable&, const SphParams<3>&);
+                                     const WallTable&, const SphParams<3>&, FluidScratch&);
 
 }  // namespace geosph

@@ -443,7 +443,7 @@ void Simulation<D>::evaluate_forces(double t) {
   }
   extrapolate_wall_state(P_, grid_, fluids_, walls_, soils_, prm_);
   compute_artificial_stress(P_, soils_);
-  compute_fluid_rates(P_, grid_, fluids_, walls_, prm_);
+  compute_fluid_rates(P_, grid_, fluids_, walls_, prm_, fluid_scratch_);
   compute_soil_rates(P_, grid_, soils_, walls_, prm_);
   if (coupled()) {
     cp_.dt = prm_.dt;

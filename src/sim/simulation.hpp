@@ -14,6 +14,7 @@
 #include "io/snapshot.hpp"
 #include "neighbour/cell_grid.hpp"
 #include "neighbour/reorder.hpp"
+#include "sph/fluid_rates.hpp"
 #include "sph/sph_params.hpp"
 
 namespace geosph {
@@ -119,6 +120,7 @@ class Simulation {
   CellGrid<D> grid_;     // every particle, SPH support; Verlet rows unless [sph] neighbour_skin = 0
   double skin_ = 0;      // Verlet skin (m)
   bool rows_stale_ = true;  // particles reordered or removed since the rows were built
+  FluidScratch fluid_scratch_;          // the water gather's records (sph/fluid_rates.hpp)
   ReorderScratch<D> reorder_scratch_;  // kept between reorders: they allocate nothing after the first
   bool hold_neighbours_ = false;  // evaluate_forces_for_test(false)
   long row_builds_ = 0;

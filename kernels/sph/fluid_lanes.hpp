@@ -1,0 +1,163 @@
+// The 2D water gather as SIMD lanes across particles (host CPUs with AVX-512, double precision):
+// the L = 8 particles of a block walk their Verlet rows in lockstep, lane l summing particle
+// i0 + l's row in row order. At each row position the 8 neighbours' records (x, y, v, vg, rho, p,
+// 8 values, written by fill_fluid_records before the pass) are loaded and transposed, 8 loads
+// and 24 permutes where the SIMD rows gather a field at a time, and their masses and kinds read
+// one by one; the pair law is FluidRates::pair, reading the neighbour through a Lanes source.
+// A sum over a row of ~22 entries did not pay as one SIMD loop (its lanes were the row's
+// entries); across particles the lanes fill, and no horizontal sum is left (bench/README.md).
+// Runs for one fluid without sieve walls or soil (FluidRates<2, false, true, K>); the last,
+// partial block runs the scalar gather.
+#pragma once
+#include <type_traits>
+
+#include "neighbour/row_collect_simd.hpp"
+#include "sph/fluid_gather.hpp"
+
+namespace geosph {
+
+// Per-particle records of the values the lanes read from a neighbour: x, y, v (2), vg (2: the
+// Adami velocity for walls, v otherwise), rho, p.
+using PackView = Kokkos::View<Real* [8]>;
+
+// Writes the records of particles [0, n) (every kind a row may hold).
+inline void fill_fluid_records(const Particles<2>& P, const PackView& rec) {
+  const Particles<2> Q = P;
+  Kokkos::parallel_for(
+      "geosph::sph::fluid_records", Kokkos::RangePolicy<>(0, P.n), KOKKOS_LAMBDA(int i) {
+        const bool wall = Q.kind(i) == int(Kind::Wall);
+        for (int a = 0; a < 2; ++a) {
+          rec(i, a) = Q.x(i, a);
+          rec(i, 2 + a) = Q.v(i, a);
+          rec(i, 4 + a) = wall ? Q.vg(i, a) : Q.v(i, a);
+        }
+        rec(i, 6) = Q.rho(i);
+        rec(i, 7) = Q.p(i);
+      });
+}
+
+#if GEOSPH_ROW_COLLECT_SIMD
+template <KernelType K>
+struct FluidLanes {
+  static constexpr int D = 2, L = 8;
+  using Law = FluidRates<D, false, true, K>;
+  using Self = typename Law::Self;
+  static_assert(std::is_same<Real, double>::value, "8 lanes of double");
+  static_assert(std::is_same<PackView::array_layout, Kokkos::LayoutRight>::value, "a record is 8 contiguous values");
+  Law law;
+  PackView records;
+
+  // The neighbour's fields from a block's transposed records (field f of lane l at t[f L + l]),
+  // its mass and kind from mk and kd (the kinds as Real: the SIMD loop then holds no integer vector,
+  // and its doubles fill whole 64-byte vectors).
+  struct Lanes {
+    const Real* t;
+    const Real* mk;
+    const Real* kd;
+    int l;
+    KOKKOS_FORCEINLINE_FUNCTION bool is(const Particles<D>&, int, Kind k) const { return kd[l] == Real(int(k)); }
+    KOKKOS_FORCEINLINE_FUNCTION Real m(const Particles<D>&, int) const { return mk[l]; }
+    KOKKOS_FORCEINLINE_FUNCTION Real rho(const Particles<D>&, int) const { return t[6 * L + l]; }
+    KOKKOS_FORCEINLINE_FUNCTION Real p(const Particles<D>&, int) const { return t[7 * L + l]; }
+    KOKKOS_FORCEINLINE_FUNCTION Vec<D> v(const Particles<D>&, int) const { return two(2); }
+    KOKKOS_FORCEINLINE_FUNCTION Vec<D> vg(const Particles<D>&, int) const { return two(4); }
+    KOKKOS_FORCEINLINE_FUNCTION Vec<D> two(int f) const {
+      Vec<D> u;
+      u[0] = t[f * L + l];
+      u[1] = t[(f + 1) * L + l];
+      return u;
+    }
+  };
+
+  // Block b: fluid particles [i0, i0 + L).
+  KOKKOS_INLINE_FUNCTION void operator()(int b) const {
+    const Particles<D>& P = law.P;
+    const int i0 = P.fluid_begin() + b * L, end = P.fluid_end();
+    if (i0 + L > end) {
+      for (int i = i0; i < end; ++i) law(i);
+      return;
+    }
+    const CellGrid<D>& grid = law.grid;
+    Self u;  // what every lane shares (one fluid)
+    u.mat = P.mat(i0);
+    u.f = law.fluids(u.mat);
+    u.diff = diffusion_coefficients(law.prm, u.f);
+    alignas(64) Real sx[L], sy[L], svx[L], svy[L], srho[L], sp[L], sinv[L];
+    alignas(64) Real a0[L] = {}, a1[L] = {}, a2[L] = {};
+    int cnt[L], longest = 0;
+    for (int l = 0; l < L; ++l) {
+      const int i = i0 + l;
+      cnt[l] = grid.row_count(i);
+      longest = cnt[l] > longest ? cnt[l] : longest;
+      sx[l] = P.x(i, 0);
+      sy[l] = P.x(i, 1);
+      svx[l] = P.v(i, 0);
+      svy[l] = P.v(i, 1);
+      srho[l] = P.rho(i);
+      sp[l] = P.p(i);
+      sinv[l] = Real(1) / srho[l];
+    }
+    const Real radius2 = grid.support2;
+    Real period[D], half[D];
+    for (int a = 0; a < D; ++a) {
+      period[a] = grid.periodic[a] ? grid.length[a] : Real(0);
+      half[a] = Real(0.5) * grid.length[a];
+    }
+    const int* nbr = grid.row_nbr.data();
+    const std::size_t stride = std::size_t(grid.row_stride);
+    const Real* rec = records.data();
+    const int* kind = P.kind.data();
+    const Real* mass = P.m.data();
+    alignas(64) Real t[8 * L], mk[L], kd[L];
+    for (int k = 0; k < longest; ++k) {
+      const Real* at[L];
+      for (int l = 0; l < L; ++l) {
+        // past its row's end a lane reads itself, at distance 0, which the law keeps out
+        const int j = k < cnt[l] ? nbr[std::size_t(i0 + l) * stride + std::size_t(k)] : i0 + l;
+        at[l] = rec + std::size_t(j) * 8;
+        kd[l] = Real(kind[j]);
+        mk[l] = mass[j];
+      }
+      transpose_8x8_avx512(at, t);
+#pragma omp simd simdlen(8)
+      for (int l = 0; l < L; ++l) {
+        Vec<D> rij;  // minimum image, branch-free, as CellGrid::sum_row
+        Real d = sx[l] - t[l];
+        rij[0] = d - period[0] * (Real(d > half[0]) - Real(d < -half[0]));
+        d = sy[l] - t[L + l];
+        rij[1] = d - period[1] * (Real(d > half[1]) - Real(d < -half[1]));
+        const Real r2 = rij[0] * rij[0] + rij[1] * rij[1];
+        Self s;  // field by field: a copy of u as a whole keeps the loop from vectorising
+        s.mat = u.mat;
+        s.f.c0 = u.f.c0;  // the only material fields the law reads
+        s.diff.scale = u.diff.scale;
+        s.diff.hydrostatic = u.diff.hydrostatic;
+        s.n = 1;
+        s.x[0] = sx[l];
+        s.x[1] = sy[l];
+        s.v[0] = svx[l];
+        s.v[1] = svy[l];
+        s.rho = srho[l];
+        s.p = sp[l];
+        s.inv_rho = sinv[l];
+        s.rho_true = srho[l];
+        Real c[Law::N];
+        // j = -1: with one fluid and no porosity the law reads the neighbour only through the source
+        law.template pair<true>(s, -1, rij, math::sqrt(r2), (r2 < radius2) & (r2 > Real(0)), c, Real(0),
+                                Lanes{t, mk, kd, l});
+        a0[l] += c[0];
+        a1[l] += c[1];
+        a2[l] += c[2];
+      }
+    }
+    for (int l = 0; l < L; ++l) {
+      const int i = i0 + l;
+      P.drho(i) = a0[l];
+      P.a(i, 0) = law.prm.gravity[0] + a1[l];
+      P.a(i, 1) = law.prm.gravity[1] + a2[l];
+    }
+  }
+};
+#endif
+
+}  // namespace geosph

@@ -1,0 +1,112 @@
+// The 2D water gather as SIMD lanes across particles (sph/fluid_lanes.hpp) against the scalar
+// gather over the same rows: the same pairs in the same order, so the density rates and
+// accelerations agree to rounding (the lanes contract other products into FMAs). A lane reading
+// the wrong neighbour, field or mask, or a block's particles mixed up, moves them by O(1).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "case/case.hpp"
+#include "neighbour/row_collect_simd.hpp"
+#include "sim/simulation.hpp"
+#include "sph/fluid_rates.hpp"
+
+namespace geosph {
+namespace {
+
+struct Rates {
+  std::vector<double> drho, a;
+};
+
+Rates rates(Simulation<2>& sim, bool lanes) {
+  auto& P = sim.particle_views();
+  FluidScratch scratch;
+  scratch.lanes = lanes;
+  compute_fluid_rates(P, sim.grid(), sim.fluid_table(), sim.wall_table(), sim.sph_params(), scratch);
+  auto drho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.drho);
+  auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.a);
+  Rates r;
+  for (int i = P.fluid_begin(); i < P.fluid_end(); ++i) {
+    r.drho.push_back(drho(i));
+    r.a.push_back(a(i, 0));
+    r.a.push_back(a(i, 1));
+  }
+  return r;
+}
+
+// Largest difference relative to the largest magnitude of the scalar gather's values.
+double relative_difference(const std::vector<double>& x, const std::vector<double>& ref) {
+  double diff = 0, scale = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    diff = std::max(diff, std::abs(x[k] - ref[k]));
+    scale = std::max(scale, std::abs(ref[k]));
+  }
+  return diff / scale;
+}
+
+void expect_lanes_match_scalar(Simulation<2>& sim) {
+  if (!GEOSPH_ROW_COLLECT_SIMD || !std::is_same<Real, double>::value)
+    GTEST_SKIP() << "the lanes need AVX-512 and double precision (this build runs the scalar gather alone)";
+  ASSERT_GE(sim.grid().rows, sim.particle_views().n) << "every particle needs a Verlet row for the lanes to run";
+  const Rates scalar = rates(sim, false), lanes = rates(sim, true);
+  ASSERT_EQ(lanes.a.size(), scalar.a.size());
+  EXPECT_NE((sim.particle_views().fluid_end() - sim.particle_views().fluid_begin()) % 8, 0)
+      << "the case should end in a partial block (the scalar tail)";
+  // a few hundred roundings a sum, each of relative size 1e-16
+  const double e_drho = relative_difference(lanes.drho, scalar.drho), e_a = relative_difference(lanes.a, scalar.a);
+  EXPECT_LT(e_drho, 1e-13);
+  EXPECT_LT(e_a, 1e-13);
+  std::printf("lanes against scalar: density rate %.2e, acceleration %.2e (relative to the largest)\n", e_drho, e_a);
+}
+
+// The dam break at a / 25 after 150 steps: the column is falling and spreading, water against the
+// walls (no-slip: Adami velocities) and a free surface.
+TEST(FluidLanes, MatchTheScalarGatherInADamBreak) {
+  Simulation<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/dam_break_2d.toml", {"dp=a/25"}));
+  sim.initialise();
+  for (int s = 0; s < 150; ++s) sim.advance(sim.next_dt());
+  expect_lanes_match_scalar(sim);
+}
+
+// A water layer periodic along x on a floor, with a velocity field that crosses the seam (the
+// lanes' minimum image) and masses that vary by particle (each lane must read its neighbour's).
+TEST(FluidLanes, MatchTheScalarGatherAcrossAPeriodicSeam) {
+  std::filesystem::create_directories(GEOSPH_TEST_OUTPUT);
+  const std::string path = std::string(GEOSPH_TEST_OUTPUT) + "/fluid_lanes_periodic.toml";
+  {
+    std::ofstream f(path);
+    // 42 x 17 = 714 water particles: blocks of 8 and a partial one
+    f << "dimension = 2\ndp = \"0.2 / 42\"\ngravity = [0.0, -9.81]\n"
+      << "[geometry.layer]\ntype = \"box\"\nkind = \"fluid\"\nmaterial = \"water\"\n"
+      << "min = [0.0, 0.0]\nmax = [0.2, \"17 * dp\"]\n"
+      << "[geometry.floor]\ntype = \"box\"\nkind = \"wall\"\nmaterial = \"floor\"\n"
+      << "min = [0.0, \"-3 * dp\"]\nmax = [0.2, 0.0]\n"
+      << "[materials.water]\nmodel = \"tait\"\ndensity = 1000.0\ngamma = 7.0\nc0 = 10.0\n"
+      << "[materials.floor]\nmodel = \"wall\"\nboundary = \"no_slip\"\n"
+      << "[sph]\nkernel = \"wendland\"\nh_over_dp = 1.3\nalpha = 0.1\ndensity_diffusion = \"fourtakas\"\n"
+      << "[time]\nend = 1.0\n[domain]\nmin = [0.0, -0.015]\nmax = [0.2, 0.3]\nperiodic = [true, false]\n";
+  }
+  Simulation<2> sim(load_case(path, {}));
+  auto& P = sim.particle_views();
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.x);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.v);
+  auto m = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.m);
+  for (int i = 0; i < P.n; ++i) m(i) *= Real(1 + 0.05 * std::sin(0.7 * i));
+  Kokkos::deep_copy(P.m, m);
+  const double k = 2 * M_PI / 0.2;
+  for (int i = P.fluid_begin(); i < P.fluid_end(); ++i) {
+    v(i, 0) = Real(0.3 * std::sin(k * x(i, 0)) * (1 + x(i, 1) / 0.1));
+    v(i, 1) = Real(0.2 * std::cos(k * x(i, 0)) * x(i, 1) / 0.1);
+  }
+  Kokkos::deep_copy(P.v, v);
+  sim.initialise();
+  for (int s = 0; s < 20; ++s) sim.advance(sim.next_dt());
+  expect_lanes_match_scalar(sim);
+}
+
+}  // namespace
+}  // namespace geosph
