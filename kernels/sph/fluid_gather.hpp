@@ -42,6 +42,7 @@ struct FluidRates {
   struct Views {
     KOKKOS_FORCEINLINE_FUNCTION bool is(const Particles<D>& P, int j, Kind k) const { return P.kind(j) == int(k); }
     KOKKOS_FORCEINLINE_FUNCTION Real m(const Particles<D>& P, int j) const { return P.m(j); }
+    KOKKOS_FORCEINLINE_FUNCTION Real porosity(const Particles<D>& P, int j) const { return P.porosity(j); }
     KOKKOS_FORCEINLINE_FUNCTION Real rho(const Particles<D>& P, int j) const { return P.rho(j); }
     KOKKOS_FORCEINLINE_FUNCTION Real p(const Particles<D>& P, int j) const { return P.p(j); }
     KOKKOS_FORCEINLINE_FUNCTION Vec<D> v(const Particles<D>& P, int j) const { return load<D>(P.v, j); }
@@ -83,7 +84,7 @@ struct FluidRates {
     const Real c_j = OneFluid ? s.f.c0 : fluids(fluid ? mat_j : s.mat).c0;
     Real n_j = 1;
     if constexpr (Porous) {
-      const Real porosity_j = P.porosity(j);
+      const Real porosity_j = src.porosity(P, j);
       n_j = fluid ? porosity_j : Real(1);
     }
     // water away from soil has n = 1 exactly: the branch skips a division a pair there (same value)

@@ -6,8 +6,9 @@
 // one by one; the pair law is FluidRates::pair, reading the neighbour through a Lanes source.
 // A sum over a row of ~22 entries did not pay as one SIMD loop (its lanes were the row's
 // entries); across particles the lanes fill, and no horizontal sum is left (bench/README.md).
-// Runs for one fluid without sieve walls or soil (FluidRates<2, false, true, K>); the last,
-// partial block runs the scalar gather.
+// Runs for one fluid without sieve walls (FluidRates<2, Porous, true, K>; Porous: soil and water
+// in one case, the porosity read one by one with the mass and kind); the last, partial block
+// runs the scalar gather.
 #pragma once
 #include <type_traits>
 
@@ -37,10 +38,10 @@ inline void fill_fluid_records(const Particles<2>& P, const PackView& rec) {
 }
 
 #if GEOSPH_ROW_COLLECT_SIMD
-template <KernelType K>
+template <bool Porous, KernelType K>
 struct FluidLanes {
   static constexpr int D = 2, L = 8;
-  using Law = FluidRates<D, false, true, K>;
+  using Law = FluidRates<D, Porous, true, K>;
   using Self = typename Law::Self;
   static_assert(std::is_same<Real, double>::value, "8 lanes of double");
   static_assert(std::is_same<PackView::array_layout, Kokkos::LayoutRight>::value, "a record is 8 contiguous values");
@@ -48,13 +49,15 @@ struct FluidLanes {
   PackView records;
 
   // The neighbour's fields from a block's transposed records (field f of lane l at t[f L + l]),
-  // its mass and kind from mk and kd (the kinds as Real: the SIMD loop then holds no integer vector,
-  // and its doubles fill whole 64-byte vectors).
+  // its mass, kind and porosity from mk, kd and pn (the kinds as Real: the SIMD loop then holds
+  // no integer vector, and its doubles fill whole 64-byte vectors).
   struct Lanes {
     const Real* t;
     const Real* mk;
     const Real* kd;
+    const Real* pn;
     int l;
+    KOKKOS_FORCEINLINE_FUNCTION Real porosity(const Particles<D>&, int) const { return pn[l]; }
     KOKKOS_FORCEINLINE_FUNCTION bool is(const Particles<D>&, int, Kind k) const { return kd[l] == Real(int(k)); }
     KOKKOS_FORCEINLINE_FUNCTION Real m(const Particles<D>&, int) const { return mk[l]; }
     KOKKOS_FORCEINLINE_FUNCTION Real rho(const Particles<D>&, int) const { return t[6 * L + l]; }
@@ -82,8 +85,8 @@ struct FluidLanes {
     u.mat = P.mat(i0);
     u.f = law.fluids(u.mat);
     u.diff = diffusion_coefficients(law.prm, u.f);
-    alignas(64) Real sx[L], sy[L], svx[L], svy[L], srho[L], sp[L], sinv[L];
-    alignas(64) Real a0[L] = {}, a1[L] = {}, a2[L] = {};
+    alignas(64) Real sx[L], sy[L], svx[L], svy[L], srho[L], sp[L], sinv[L], sn[L], strue[L];
+    alignas(64) Real a0[L] = {}, a1[L] = {}, a2[L] = {}, g0[L] = {}, g1[L] = {};
     int cnt[L], longest = 0;
     for (int l = 0; l < L; ++l) {
       const int i = i0 + l;
@@ -96,6 +99,8 @@ struct FluidLanes {
       srho[l] = P.rho(i);
       sp[l] = P.p(i);
       sinv[l] = Real(1) / srho[l];
+      sn[l] = Porous ? P.porosity(i) : Real(1);
+      strue[l] = srho[l] / sn[l];
     }
     const Real radius2 = grid.support2;
     Real period[D], half[D];
@@ -108,7 +113,8 @@ struct FluidLanes {
     const Real* rec = records.data();
     const int* kind = P.kind.data();
     const Real* mass = P.m.data();
-    alignas(64) Real t[8 * L], mk[L], kd[L];
+    const Real* porosity = Porous ? P.porosity.data() : nullptr;
+    alignas(64) Real t[8 * L], mk[L], kd[L], pn[L];
     for (int k = 0; k < longest; ++k) {
       const Real* at[L];
       for (int l = 0; l < L; ++l) {
@@ -117,6 +123,7 @@ struct FluidLanes {
         at[l] = rec + std::size_t(j) * 8;
         kd[l] = Real(kind[j]);
         mk[l] = mass[j];
+        pn[l] = Porous ? porosity[j] : Real(1);
       }
       transpose_8x8_avx512(at, t);
 #pragma omp simd simdlen(8)
@@ -132,7 +139,7 @@ struct FluidLanes {
         s.f.c0 = u.f.c0;  // the only material fields the law reads
         s.diff.scale = u.diff.scale;
         s.diff.hydrostatic = u.diff.hydrostatic;
-        s.n = 1;
+        s.n = sn[l];
         s.x[0] = sx[l];
         s.x[1] = sy[l];
         s.v[0] = svx[l];
@@ -140,14 +147,18 @@ struct FluidLanes {
         s.rho = srho[l];
         s.p = sp[l];
         s.inv_rho = sinv[l];
-        s.rho_true = srho[l];
+        s.rho_true = strue[l];
         Real c[Law::N];
-        // j = -1: with one fluid and no porosity the law reads the neighbour only through the source
+        // j = -1: with one fluid the law reads the neighbour only through the source
         law.template pair<true>(s, -1, rij, math::sqrt(r2), (r2 < radius2) & (r2 > Real(0)), c, Real(0),
-                                Lanes{t, mk, kd, l});
+                                Lanes{t, mk, kd, pn, l});
         a0[l] += c[0];
         a1[l] += c[1];
         a2[l] += c[2];
+        if constexpr (Porous) {
+          g0[l] += c[3];
+          g1[l] += c[4];
+        }
       }
     }
     for (int l = 0; l < L; ++l) {
@@ -155,6 +166,10 @@ struct FluidLanes {
       P.drho(i) = a0[l];
       P.a(i, 0) = law.prm.gravity[0] + a1[l];
       P.a(i, 1) = law.prm.gravity[1] + a2[l];
+      if constexpr (Porous) {
+        P.grad_p(i, 0) = -srho[l] * g0[l];
+        P.grad_p(i, 1) = -srho[l] * g1[l];
+      }
     }
   }
 };

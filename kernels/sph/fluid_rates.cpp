@@ -9,13 +9,12 @@
 namespace geosph {
 
 // Whether the water gather runs as SIMD lanes across particles (sph/fluid_lanes.hpp): 2D, host
-// AVX-512 in double, one fluid without sieve walls or soil, and a Verlet row for every particle.
+// AVX-512 in double, one fluid without sieve walls, and a Verlet row for every particle.
 template <int D>
 bool fluid_lanes(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids, const SphParams<D>& prm,
                  const FluidScratch& scratch) {
 #if GEOSPH_ROW_COLLECT_SIMD
-  return D == 2 && scratch.lanes && !P.coupling_fields && fluids.extent(0) == 1 && !prm.sieve_walls &&
-         grid.rows >= P.n;
+  return D == 2 && scratch.lanes && fluids.extent(0) == 1 && !prm.sieve_walls && grid.rows >= P.n;
 #else
   return false;
 #endif
@@ -30,9 +29,14 @@ void launch_fluid_lanes(const Particles<2>& P, const CellGrid<2>& grid, const Fl
   fill_fluid_records(P, scratch.records);
   with_kernel_type(prm.kernel.type, [&](auto kernel) {
     constexpr KernelType K = decltype(kernel)::value;
-    const FluidLanes<K> f{{P, grid, fluids, walls, prm}, scratch.records};
-    const int blocks = (P.fluid_end() - P.fluid_begin() + FluidLanes<K>::L - 1) / FluidLanes<K>::L;
-    Kokkos::parallel_for("geosph::sph::fluid_rates_lanes", Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(0, blocks), f);
+    constexpr int L = FluidLanes<false, K>::L;
+    const Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>> blocks(0, (P.fluid_end() - P.fluid_begin() + L - 1) / L);
+    if (P.coupling_fields)
+      Kokkos::parallel_for("geosph::sph::fluid_rates_porous_lanes", blocks,
+                           FluidLanes<true, K>{{P, grid, fluids, walls, prm}, scratch.records});
+    else
+      Kokkos::parallel_for("geosph::sph::fluid_rates_lanes", blocks,
+                           FluidLanes<false, K>{{P, grid, fluids, walls, prm}, scratch.records});
   });
 }
 void launch_fluid_lanes(const Particles<3>&, const CellGrid<3>&, const FluidTable&, const WallTable&,

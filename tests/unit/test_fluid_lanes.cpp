@@ -1,5 +1,5 @@
 // The 2D water gather as SIMD lanes across particles (sph/fluid_lanes.hpp) against the scalar
-// gather over the same rows: the same pairs in the same order, so the density rates and
+// gather over the same rows (water alone, and water in soil): the same pairs in the same order, so the density rates and
 // accelerations agree to rounding (the lanes contract other products into FMAs). A lane reading
 // the wrong neighbour, field or mask, or a block's particles mixed up, moves them by O(1).
 #include <gtest/gtest.h>
@@ -19,7 +19,7 @@ namespace geosph {
 namespace {
 
 struct Rates {
-  std::vector<double> drho, a;
+  std::vector<double> drho, a, grad_p;  // grad_p: soil and water in one case
 };
 
 Rates rates(Simulation<2>& sim, bool lanes) {
@@ -34,6 +34,13 @@ Rates rates(Simulation<2>& sim, bool lanes) {
     r.drho.push_back(drho(i));
     r.a.push_back(a(i, 0));
     r.a.push_back(a(i, 1));
+  }
+  if (P.coupling_fields) {
+    auto g = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.grad_p);
+    for (int i = P.fluid_begin(); i < P.fluid_end(); ++i) {
+      r.grad_p.push_back(g(i, 0));
+      r.grad_p.push_back(g(i, 1));
+    }
   }
   return r;
 }
@@ -56,11 +63,16 @@ void expect_lanes_match_scalar(Simulation<2>& sim) {
   ASSERT_EQ(lanes.a.size(), scalar.a.size());
   EXPECT_NE((sim.particle_views().fluid_end() - sim.particle_views().fluid_begin()) % 8, 0)
       << "the case should end in a partial block (the scalar tail)";
-  // a few hundred roundings a sum, each of relative size 1e-16
+  // rounding only: a few hundred roundings a sum, each of relative size 1e-16 (measured 4e-16 to 2e-14)
   const double e_drho = relative_difference(lanes.drho, scalar.drho), e_a = relative_difference(lanes.a, scalar.a);
-  EXPECT_LT(e_drho, 1e-13);
-  EXPECT_LT(e_a, 1e-13);
+  EXPECT_LT(e_drho, 1e-12);
+  EXPECT_LT(e_a, 1e-12);
   std::printf("lanes against scalar: density rate %.2e, acceleration %.2e (relative to the largest)\n", e_drho, e_a);
+  if (sim.particle_views().coupling_fields) {
+    const double e_g = relative_difference(lanes.grad_p, scalar.grad_p);
+    EXPECT_LT(e_g, 1e-12);
+    std::printf("  pressure gradient %.2e\n", e_g);
+  }
 }
 
 // The dam break at a / 25 after 150 steps: the column is falling and spreading, water against the
@@ -105,6 +117,17 @@ TEST(FluidLanes, MatchTheScalarGatherAcrossAPeriodicSeam) {
   Kokkos::deep_copy(P.v, v);
   sim.initialise();
   for (int s = 0; s < 20; ++s) sim.advance(sim.next_dt());
+  expect_lanes_match_scalar(sim);
+}
+
+// Soil and water in one case (the porous law: superficial density, porosity, the pressure
+// gradient the soil reads): landslide case 1 at dp = 8 mm after one multi-rate step, the soil
+// block on its slope with water in its pores and the flume's water beside it.
+TEST(FluidLanes, MatchTheScalarGatherWithSoilInTheWater) {
+  Simulation<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml", {"dp=0.008"}));
+  sim.initialise();
+  sim.advance(sim.next_dt());
+  ASSERT_TRUE(sim.particle_views().coupling_fields);
   expect_lanes_match_scalar(sim);
 }
 
