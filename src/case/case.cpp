@@ -601,7 +601,7 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
     if (!(c.cfl > 0)) s.fail("cfl", "must be > 0");
     c.reorder_every = s.integer("reorder_every", 20);
     if (c.reorder_every < 0) s.fail("reorder_every", "must be >= 0 (0 = never)");
-    c.neighbour_skin = s.number("neighbour_skin", 0.1);
+    c.neighbour_skin = s.number("neighbour_skin", 0.07);
     if (!(c.neighbour_skin >= 0 && c.neighbour_skin <= 1))
       s.fail("neighbour_skin", "must lie in [0, 1] (a fraction of the kernel support; 0 = a cell scan every step)");
     c.gradient_correction = s.boolean("gradient_correction", true);

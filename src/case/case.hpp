@@ -150,7 +150,7 @@ struct Case {
   double delta = 0.1;
   double cfl = 0.25;
   int reorder_every = 20;
-  double neighbour_skin = 0.1;  // Verlet skin as a fraction of the support; 0: cell scan every step
+  double neighbour_skin = 0.07;  // Verlet skin as a fraction of the support; 0: cell scan every step
   bool gradient_correction = true;  // soil velocity gradient with the kernel-gradient correction
   std::vector<double> gravity;
   // [time]
