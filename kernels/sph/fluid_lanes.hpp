@@ -15,6 +15,14 @@
 #include "neighbour/row_collect_simd.hpp"
 #include "sph/fluid_gather.hpp"
 
+// The lanes are built for host CPUs with AVX-512 in double precision; elsewhere the scalar
+// gather runs alone.
+#if GEOSPH_ROW_COLLECT_SIMD && !defined(GEOSPH_REAL_FLOAT)
+#define GEOSPH_FLUID_LANES 1
+#else
+#define GEOSPH_FLUID_LANES 0
+#endif
+
 namespace geosph {
 
 // Per-particle records of the values the lanes read from a neighbour: x, y, v (2), vg (2: the
@@ -37,7 +45,7 @@ inline void fill_fluid_records(const Particles<2>& P, const PackView& rec) {
       });
 }
 
-#if GEOSPH_ROW_COLLECT_SIMD
+#if GEOSPH_FLUID_LANES
 template <bool Porous, KernelType K>
 struct FluidLanes {
   static constexpr int D = 2, L = 8;

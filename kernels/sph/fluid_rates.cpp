@@ -13,14 +13,14 @@ namespace geosph {
 template <int D>
 bool fluid_lanes(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids, const SphParams<D>& prm,
                  const FluidScratch& scratch) {
-#if GEOSPH_ROW_COLLECT_SIMD
+#if GEOSPH_FLUID_LANES
   return D == 2 && scratch.lanes && fluids.extent(0) == 1 && !prm.sieve_walls && grid.rows >= P.n;
 #else
   return false;
 #endif
 }
 
-#if GEOSPH_ROW_COLLECT_SIMD
+#if GEOSPH_FLUID_LANES
 void launch_fluid_lanes(const Particles<2>& P, const CellGrid<2>& grid, const FluidTable& fluids,
                         const WallTable& walls, const SphParams<2>& prm, FluidScratch& scratch) {
   if (int(scratch.records.extent(0)) < P.n)  // allocation only when the particles outgrow it
@@ -47,7 +47,7 @@ template <int D>
 void compute_fluid_rates(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids,
                          const WallTable& walls, const SphParams<D>& prm, FluidScratch& scratch) {
   if (P.fluid_end() <= P.fluid_begin()) return;
-#if GEOSPH_ROW_COLLECT_SIMD
+#if GEOSPH_FLUID_LANES
   if (fluid_lanes(P, grid, fluids, prm, scratch)) {
     launch_fluid_lanes(P, grid, fluids, walls, prm, scratch);
     return;
