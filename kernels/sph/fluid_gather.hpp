@@ -57,15 +57,16 @@ struct FluidRates {
   // a skipped neighbour being a zero kernel gradient, which every term is proportional to.
   // Otherwise (keep is true) skipped neighbours return early: the scalar loop runs faster with
   // the branches (2D fluid gather 4.3 ms masked against 3.5 ms, bench/README.md).
-  // F_given: the kernel gradient factor, when the neighbour loop computed it (the scalar loop).
+  // GivenF: F_given is the kernel gradient factor, which the neighbour loop computed (the scalar
+  // loop, the lanes); otherwise the law computes it from r.
   // Src: where the neighbour's fields are read (Views: the particle Views by index j; the SIMD
   // lanes across particles read a block's transposed records, fluid_lanes.hpp).
-  template <bool Masked, class Src = Views>
+  template <bool Masked, class Src = Views, bool GivenF = !Masked>
   KOKKOS_FORCEINLINE_FUNCTION void pair(const Self& s, int j, const Vec<D>& r_ij, Real r, bool keep,
                                         Real (&c)[N], Real F_given = Real(0), const Src& src = Src{}) const {
     const int mat_j = OneFluid ? s.mat : P.mat(j);
     const bool wall = src.is(P, j, Kind::Wall), fluid = src.is(P, j, Kind::Fluid);
-    Real F = Masked ? prm.kernel.template dWdr_over_r_as<K>(r) : F_given;
+    Real F = GivenF ? F_given : prm.kernel.template dWdr_over_r_as<K>(r);
     if constexpr (Masked && OneFluid) {
       F = (keep & (fluid | wall)) ? F : Real(0);
     } else if constexpr (Masked) {

@@ -122,50 +122,77 @@ struct FluidLanes {
     const int* kind = P.kind.data();
     const Real* mass = P.m.data();
     const Real* porosity = Porous ? P.porosity.data() : nullptr;
-    alignas(64) Real t[8 * L], mk[L], kd[L], pn[L];
-    for (int k = 0; k < longest; ++k) {
-      const Real* at[L];
-      for (int l = 0; l < L; ++l) {
-        // past its row's end a lane reads itself, at distance 0, which the law keeps out
-        const int j = k < cnt[l] ? nbr[std::size_t(i0 + l) * stride + std::size_t(k)] : i0 + l;
-        at[l] = rec + std::size_t(j) * 8;
-        kd[l] = Real(kind[j]);
-        mk[l] = mass[j];
-        pn[l] = Porous ? porosity[j] : Real(1);
+    // Row positions in chunks of C: first every position's records (transposed), then its
+    // separations, distances and kernel factors, then the law. The square root and the kernel
+    // factor, at the head of each pair's chain of dependent operations, then run side by side
+    // with those of the other positions instead of stalling the law (as the scalar loop's
+    // buffered factors, CellGrid::Filter).
+    constexpr int C = 32;
+    const KernelGradientFactor<D, K> factor{law.prm.kernel};
+    alignas(64) Real t[C][8 * L], mk[C][L], kd[C][L], pn[C][L];
+    alignas(64) Real rx[C][L], ry[C][L], r2s[C][L], rs[C][L], fs[C][L];
+    for (int k0 = 0; k0 < longest; k0 += C) {
+      const int nk = longest - k0 < C ? longest - k0 : C;
+      for (int q = 0; q < nk; ++q) {
+        const int k = k0 + q;
+        const Real* at[L];
+        for (int l = 0; l < L; ++l) {
+          // past its row's end a lane reads itself, at distance 0, which the law keeps out
+          const int j = k < cnt[l] ? nbr[std::size_t(i0 + l) * stride + std::size_t(k)] : i0 + l;
+          at[l] = rec + std::size_t(j) * 8;
+          kd[q][l] = Real(kind[j]);
+          mk[q][l] = mass[j];
+          pn[q][l] = Porous ? porosity[j] : Real(1);
+        }
+        transpose_8x8_avx512(at, t[q]);
       }
-      transpose_8x8_avx512(at, t);
+      for (int q = 0; q < nk; ++q) {
 #pragma omp simd simdlen(8)
-      for (int l = 0; l < L; ++l) {
-        Vec<D> rij;  // minimum image, branch-free, as CellGrid::sum_row
-        Real d = sx[l] - t[l];
-        rij[0] = d - period[0] * (Real(d > half[0]) - Real(d < -half[0]));
-        d = sy[l] - t[L + l];
-        rij[1] = d - period[1] * (Real(d > half[1]) - Real(d < -half[1]));
-        const Real r2 = rij[0] * rij[0] + rij[1] * rij[1];
-        Self s;  // field by field: a copy of u as a whole keeps the loop from vectorising
-        s.mat = u.mat;
-        s.f.c0 = u.f.c0;  // the only material fields the law reads
-        s.diff.scale = u.diff.scale;
-        s.diff.hydrostatic = u.diff.hydrostatic;
-        s.n = sn[l];
-        s.x[0] = sx[l];
-        s.x[1] = sy[l];
-        s.v[0] = svx[l];
-        s.v[1] = svy[l];
-        s.rho = srho[l];
-        s.p = sp[l];
-        s.inv_rho = sinv[l];
-        s.rho_true = strue[l];
-        Real c[Law::N];
-        // j = -1: with one fluid the law reads the neighbour only through the source
-        law.template pair<true>(s, -1, rij, math::sqrt(r2), (r2 < radius2) & (r2 > Real(0)), c, Real(0),
-                                Lanes{t, mk, kd, pn, l});
-        a0[l] += c[0];
-        a1[l] += c[1];
-        a2[l] += c[2];
-        if constexpr (Porous) {
-          g0[l] += c[3];
-          g1[l] += c[4];
+        for (int l = 0; l < L; ++l) {
+          Real d = sx[l] - t[q][l];  // minimum image, branch-free, as CellGrid::sum_row
+          const Real dx = d - period[0] * (Real(d > half[0]) - Real(d < -half[0]));
+          d = sy[l] - t[q][L + l];
+          const Real dy = d - period[1] * (Real(d > half[1]) - Real(d < -half[1]));
+          const Real r2 = dx * dx + dy * dy, r = math::sqrt(r2);
+          rx[q][l] = dx;
+          ry[q][l] = dy;
+          r2s[q][l] = r2;
+          rs[q][l] = r;
+          fs[q][l] = factor(r);
+        }
+      }
+      for (int q = 0; q < nk; ++q) {
+#pragma omp simd simdlen(8)
+        for (int l = 0; l < L; ++l) {
+          Self s;  // field by field: a copy of u as a whole keeps the loop from vectorising
+          s.mat = u.mat;
+          s.f.c0 = u.f.c0;  // the only material fields the law reads
+          s.diff.scale = u.diff.scale;
+          s.diff.hydrostatic = u.diff.hydrostatic;
+          s.n = sn[l];
+          s.x[0] = sx[l];
+          s.x[1] = sy[l];
+          s.v[0] = svx[l];
+          s.v[1] = svy[l];
+          s.rho = srho[l];
+          s.p = sp[l];
+          s.inv_rho = sinv[l];
+          s.rho_true = strue[l];
+          Vec<D> rij;
+          rij[0] = rx[q][l];
+          rij[1] = ry[q][l];
+          const Real r2 = r2s[q][l];
+          Real c[Law::N];
+          // j = -1: with one fluid the law reads the neighbour only through the source
+          law.template pair<true, Lanes, true>(s, -1, rij, rs[q][l], (r2 < radius2) & (r2 > Real(0)), c, fs[q][l],
+                                               Lanes{t[q], mk[q], kd[q], pn[q], l});
+          a0[l] += c[0];
+          a1[l] += c[1];
+          a2[l] += c[2];
+          if constexpr (Porous) {
+            g0[l] += c[3];
+            g1[l] += c[4];
+          }
         }
       }
     }
