@@ -1,15 +1,19 @@
-// The 2D water gather as SIMD lanes across particles (host CPUs with AVX-512, double precision):
+// The water gather as SIMD lanes across particles (host CPUs with AVX-512, double precision):
 // the L = 8 particles of a block walk their Verlet rows in lockstep, lane l summing particle
-// i0 + l's row in row order. At each row position the 8 neighbours' records (x, y, v, vg, rho, p,
-// 8 values, written by fill_fluid_records before the pass) are loaded and transposed, 8 loads
-// and 24 permutes where the SIMD rows gather a field at a time, and their masses and kinds read
-// one by one; the pair law is FluidRates::pair, reading the neighbour through a Lanes source.
-// A sum over a row of ~22 entries did not pay as one SIMD loop (its lanes were the row's
+// i0 + l's row in row order. At each row position the 8 neighbours' records (written by
+// fill_fluid_records before the pass) are loaded and transposed, 8 loads and 24 permutes a record
+// block where a SIMD row gathers a field at a time; the pair law is FluidRates::pair, reading the
+// neighbour through a Lanes source. A 2D record is x, y, v, vg, rho, p (8 values; the mass, kind
+// and porosity read one by one), a 3D record x, v, rho, p and vg, m, kind, porosity (16 values,
+// two blocks). The row positions run in chunks: first every position's records, then in a loop
+// of their own the positions' separations, square roots and kernel factors (the head of each
+// pair's dependency chain, which otherwise stalled the law's loop), then the law.
+// A sum over a 2D row of ~22 entries did not pay as one SIMD loop (its lanes were the row's
 // entries); across particles the lanes fill, and no horizontal sum is left (bench/README.md).
-// Runs for one fluid without sieve walls (FluidRates<2, Porous, true, K>; Porous: soil and water
-// in one case, the porosity read one by one with the mass and kind); the last, partial block
-// runs the scalar gather.
+// Runs for one fluid without sieve walls (FluidRates<D, Porous, true, K>; Porous: soil and water
+// in one case); the last, partial block runs the scalar gather.
 #pragma once
+#include <cstddef>
 #include <type_traits>
 
 #include "neighbour/row_collect_simd.hpp"
@@ -25,57 +29,82 @@
 
 namespace geosph {
 
-// Per-particle records of the values the lanes read from a neighbour: x, y, v (2), vg (2: the
-// Adami velocity for walls, v otherwise), rho, p.
-using PackView = Kokkos::View<Real* [8]>;
+// Values a particle's record holds (one or two blocks of 8).
+template <int D>
+constexpr int fluid_record_width = D == 2 ? 8 : 16;
 
-// Writes the records of particles [0, n) (every kind a row may hold).
-inline void fill_fluid_records(const Particles<2>& P, const PackView& rec) {
-  const Particles<2> Q = P;
+// Writes the records of particles [0, n) (every kind a row may hold) to rec (n x width values).
+template <int D>
+void fill_fluid_records(const Particles<D>& P, const ScalarView& rec) {
+  const Particles<D> Q = P;
+  constexpr int W = fluid_record_width<D>;
   Kokkos::parallel_for(
       "geosph::sph::fluid_records", Kokkos::RangePolicy<>(0, P.n), KOKKOS_LAMBDA(int i) {
         const bool wall = Q.kind(i) == int(Kind::Wall);
-        for (int a = 0; a < 2; ++a) {
-          rec(i, a) = Q.x(i, a);
-          rec(i, 2 + a) = Q.v(i, a);
-          rec(i, 4 + a) = wall ? Q.vg(i, a) : Q.v(i, a);
+        Real* r = &rec(std::size_t(i) * W);
+        if constexpr (D == 2) {  // x, y, vx, vy, vgx, vgy, rho, p
+          for (int a = 0; a < 2; ++a) {
+            r[a] = Q.x(i, a);
+            r[2 + a] = Q.v(i, a);
+            r[4 + a] = wall ? Q.vg(i, a) : Q.v(i, a);
+          }
+          r[6] = Q.rho(i);
+          r[7] = Q.p(i);
+        } else {  // x, y, z, vx, vy, vz, rho, p | vgx, vgy, vgz, m, kind, porosity, 0, 0
+          for (int a = 0; a < 3; ++a) {
+            r[a] = Q.x(i, a);
+            r[3 + a] = Q.v(i, a);
+            r[8 + a] = wall ? Q.vg(i, a) : Q.v(i, a);
+          }
+          r[6] = Q.rho(i);
+          r[7] = Q.p(i);
+          r[11] = Q.m(i);
+          r[12] = Real(Q.kind(i));
+          r[13] = Q.coupling_fields ? Q.porosity(i) : Real(1);
+          r[14] = r[15] = 0;
         }
-        rec(i, 6) = Q.rho(i);
-        rec(i, 7) = Q.p(i);
       });
 }
 
 #if GEOSPH_FLUID_LANES
-template <bool Porous, KernelType K>
+template <int D, bool Porous, KernelType K>
 struct FluidLanes {
-  static constexpr int D = 2, L = 8;
+  static constexpr int L = 8, W = fluid_record_width<D>;
   using Law = FluidRates<D, Porous, true, K>;
   using Self = typename Law::Self;
+  static constexpr int N = Law::N;
   static_assert(std::is_same<Real, double>::value, "8 lanes of double");
-  static_assert(std::is_same<PackView::array_layout, Kokkos::LayoutRight>::value, "a record is 8 contiguous values");
   Law law;
-  PackView records;
+  ScalarView records;
 
-  // The neighbour's fields from a block's transposed records (field f of lane l at t[f L + l]),
-  // its mass, kind and porosity from mk, kd and pn (the kinds as Real: the SIMD loop then holds
-  // no integer vector, and its doubles fill whole 64-byte vectors).
+  // The neighbour's fields from a block's transposed records (field f of lane l at t[f L + l],
+  // 3D: the second block's at t2); in 2D its mass, kind and porosity from mk, kd and pn (the kinds
+  // as Real: the SIMD loop then holds no integer vector, and its doubles fill 64-byte vectors).
   struct Lanes {
     const Real* t;
+    const Real* t2;
     const Real* mk;
     const Real* kd;
     const Real* pn;
     int l;
-    KOKKOS_FORCEINLINE_FUNCTION Real porosity(const Particles<D>&, int) const { return pn[l]; }
-    KOKKOS_FORCEINLINE_FUNCTION bool is(const Particles<D>&, int, Kind k) const { return kd[l] == Real(int(k)); }
-    KOKKOS_FORCEINLINE_FUNCTION Real m(const Particles<D>&, int) const { return mk[l]; }
+    KOKKOS_FORCEINLINE_FUNCTION Real porosity(const Particles<D>&, int) const {
+      return D == 2 ? pn[l] : t2[5 * L + l];
+    }
+    KOKKOS_FORCEINLINE_FUNCTION bool is(const Particles<D>&, int, Kind k) const {
+      return (D == 2 ? kd[l] : t2[4 * L + l]) == Real(int(k));
+    }
+    KOKKOS_FORCEINLINE_FUNCTION Real m(const Particles<D>&, int) const { return D == 2 ? mk[l] : t2[3 * L + l]; }
     KOKKOS_FORCEINLINE_FUNCTION Real rho(const Particles<D>&, int) const { return t[6 * L + l]; }
     KOKKOS_FORCEINLINE_FUNCTION Real p(const Particles<D>&, int) const { return t[7 * L + l]; }
-    KOKKOS_FORCEINLINE_FUNCTION Vec<D> v(const Particles<D>&, int) const { return two(2); }
-    KOKKOS_FORCEINLINE_FUNCTION Vec<D> vg(const Particles<D>&, int) const { return two(4); }
-    KOKKOS_FORCEINLINE_FUNCTION Vec<D> two(int f) const {
+    KOKKOS_FORCEINLINE_FUNCTION Vec<D> v(const Particles<D>&, int) const { return field(t, D); }
+    KOKKOS_FORCEINLINE_FUNCTION Vec<D> vg(const Particles<D>&, int) const {
+      return D == 2 ? field(t, 4) : field(t2, 0);
+    }
+    KOKKOS_FORCEINLINE_FUNCTION Vec<D> field(const Real* b, int f) const {
       Vec<D> u;
-      u[0] = t[f * L + l];
-      u[1] = t[(f + 1) * L + l];
+      u[0] = b[f * L + l];  // components one by one: the vectoriser keeps them in registers
+      u[1] = b[(f + 1) * L + l];
+      if constexpr (D == 3) u[2] = b[(f + 2) * L + l];
       return u;
     }
   };
@@ -93,17 +122,17 @@ struct FluidLanes {
     u.mat = P.mat(i0);
     u.f = law.fluids(u.mat);
     u.diff = diffusion_coefficients(law.prm, u.f);
-    alignas(64) Real sx[L], sy[L], svx[L], svy[L], srho[L], sp[L], sinv[L], sn[L], strue[L];
-    alignas(64) Real a0[L] = {}, a1[L] = {}, a2[L] = {}, g0[L] = {}, g1[L] = {};
+    alignas(64) Real sx[D][L], sv[D][L], srho[L], sp[L], sinv[L], sn[L], strue[L];
+    alignas(64) Real acc[N][L] = {};
     int cnt[L], longest = 0;
     for (int l = 0; l < L; ++l) {
       const int i = i0 + l;
       cnt[l] = grid.row_count(i);
       longest = cnt[l] > longest ? cnt[l] : longest;
-      sx[l] = P.x(i, 0);
-      sy[l] = P.x(i, 1);
-      svx[l] = P.v(i, 0);
-      svy[l] = P.v(i, 1);
+      for (int a = 0; a < D; ++a) {
+        sx[a][l] = P.x(i, a);
+        sv[a][l] = P.v(i, a);
+      }
       srho[l] = P.rho(i);
       sp[l] = P.p(i);
       sinv[l] = Real(1) / srho[l];
@@ -122,40 +151,43 @@ struct FluidLanes {
     const int* kind = P.kind.data();
     const Real* mass = P.m.data();
     const Real* porosity = Porous ? P.porosity.data() : nullptr;
-    // Row positions in chunks of C: first every position's records (transposed), then its
-    // separations, distances and kernel factors, then the law. The square root and the kernel
-    // factor, at the head of each pair's chain of dependent operations, then run side by side
-    // with those of the other positions instead of stalling the law (as the scalar loop's
-    // buffered factors, CellGrid::Filter).
-    constexpr int C = 32;
     const KernelGradientFactor<D, K> factor{law.prm.kernel};
-    alignas(64) Real t[C][8 * L], mk[C][L], kd[C][L], pn[C][L];
-    alignas(64) Real rx[C][L], ry[C][L], r2s[C][L], rs[C][L], fs[C][L];
+    constexpr int C = D == 2 ? 32 : 16;  // row positions a chunk (the buffers stay on the stack)
+    constexpr int B = W / 8;             // record blocks
+    alignas(64) Real t[C][B][8 * L], mk[C][L], kd[C][L], pn[C][L];
+    alignas(64) Real rd[C][D][L], r2s[C][L], rs[C][L], fs[C][L];
     for (int k0 = 0; k0 < longest; k0 += C) {
       const int nk = longest - k0 < C ? longest - k0 : C;
       for (int q = 0; q < nk; ++q) {
         const int k = k0 + q;
-        const Real* at[L];
-        for (int l = 0; l < L; ++l) {
-          // past its row's end a lane reads itself, at distance 0, which the law keeps out
-          const int j = k < cnt[l] ? nbr[std::size_t(i0 + l) * stride + std::size_t(k)] : i0 + l;
-          at[l] = rec + std::size_t(j) * 8;
-          kd[q][l] = Real(kind[j]);
-          mk[q][l] = mass[j];
-          pn[q][l] = Porous ? porosity[j] : Real(1);
+        int js[L];
+        for (int l = 0; l < L; ++l)  // past its row's end a lane reads itself, at distance 0, kept by none
+          js[l] = k < cnt[l] ? nbr[std::size_t(i0 + l) * stride + std::size_t(k)] : i0 + l;
+        for (int h = 0; h < B; ++h) {
+          const Real* at[L];
+          for (int l = 0; l < L; ++l) at[l] = rec + std::size_t(js[l]) * W + 8 * h;
+          transpose_8x8_avx512(at, t[q][h]);
         }
-        transpose_8x8_avx512(at, t[q]);
+        if constexpr (D == 2) {
+          for (int l = 0; l < L; ++l) {
+            kd[q][l] = Real(kind[js[l]]);
+            mk[q][l] = mass[js[l]];
+            pn[q][l] = Porous ? porosity[js[l]] : Real(1);
+          }
+        }
       }
       for (int q = 0; q < nk; ++q) {
 #pragma omp simd simdlen(8)
         for (int l = 0; l < L; ++l) {
-          Real d = sx[l] - t[q][l];  // minimum image, branch-free, as CellGrid::sum_row
-          const Real dx = d - period[0] * (Real(d > half[0]) - Real(d < -half[0]));
-          d = sy[l] - t[q][L + l];
-          const Real dy = d - period[1] * (Real(d > half[1]) - Real(d < -half[1]));
-          const Real r2 = dx * dx + dy * dy, r = math::sqrt(r2);
-          rx[q][l] = dx;
-          ry[q][l] = dy;
+          Real r2 = 0;
+          GEOSPH_UNROLL
+          for (int a = 0; a < D; ++a) {  // minimum image, branch-free, as CellGrid::sum_row
+            const Real d = sx[a][l] - t[q][0][a * L + l];
+            const Real da = d - period[a] * (Real(d > half[a]) - Real(d < -half[a]));
+            rd[q][a][l] = da;
+            r2 = a == 0 ? da * da : r2 + da * da;
+          }
+          const Real r = math::sqrt(r2);
           r2s[q][l] = r2;
           rs[q][l] = r;
           fs[q][l] = factor(r);
@@ -170,40 +202,33 @@ struct FluidLanes {
           s.diff.scale = u.diff.scale;
           s.diff.hydrostatic = u.diff.hydrostatic;
           s.n = sn[l];
-          s.x[0] = sx[l];
-          s.x[1] = sy[l];
-          s.v[0] = svx[l];
-          s.v[1] = svy[l];
           s.rho = srho[l];
           s.p = sp[l];
           s.inv_rho = sinv[l];
           s.rho_true = strue[l];
           Vec<D> rij;
-          rij[0] = rx[q][l];
-          rij[1] = ry[q][l];
+          GEOSPH_UNROLL
+          for (int a = 0; a < D; ++a) {
+            s.x[a] = sx[a][l];
+            s.v[a] = sv[a][l];
+            rij[a] = rd[q][a][l];
+          }
           const Real r2 = r2s[q][l];
-          Real c[Law::N];
+          Real c[N];
           // j = -1: with one fluid the law reads the neighbour only through the source
           law.template pair<true, Lanes, true>(s, -1, rij, rs[q][l], (r2 < radius2) & (r2 > Real(0)), c, fs[q][l],
-                                               Lanes{t[q], mk[q], kd[q], pn[q], l});
-          a0[l] += c[0];
-          a1[l] += c[1];
-          a2[l] += c[2];
-          if constexpr (Porous) {
-            g0[l] += c[3];
-            g1[l] += c[4];
-          }
+                                               Lanes{t[q][0], t[q][B - 1], mk[q], kd[q], pn[q], l});
+          GEOSPH_UNROLL
+          for (int m = 0; m < N; ++m) acc[m][l] += c[m];
         }
       }
     }
     for (int l = 0; l < L; ++l) {
       const int i = i0 + l;
-      P.drho(i) = a0[l];
-      P.a(i, 0) = law.prm.gravity[0] + a1[l];
-      P.a(i, 1) = law.prm.gravity[1] + a2[l];
-      if constexpr (Porous) {
-        P.grad_p(i, 0) = -srho[l] * g0[l];
-        P.grad_p(i, 1) = -srho[l] * g1[l];
+      P.drho(i) = acc[0][l];
+      for (int a = 0; a < D; ++a) {
+        P.a(i, a) = law.prm.gravity[a] + acc[1 + a][l];
+        if constexpr (Porous) P.grad_p(i, a) = -srho[l] * acc[1 + D + a][l];
       }
     }
   }

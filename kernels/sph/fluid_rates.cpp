@@ -8,39 +8,35 @@
 
 namespace geosph {
 
-// Whether the water gather runs as SIMD lanes across particles (sph/fluid_lanes.hpp): 2D, host
+// Whether the water gather runs as SIMD lanes across particles (sph/fluid_lanes.hpp): host
 // AVX-512 in double, one fluid without sieve walls, and a Verlet row for every particle.
 template <int D>
 bool fluid_lanes(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids, const SphParams<D>& prm,
                  const FluidScratch& scratch) {
-#if GEOSPH_FLUID_LANES
-  return D == 2 && scratch.lanes && fluids.extent(0) == 1 && !prm.sieve_walls && grid.rows >= P.n;
-#else
-  return false;
-#endif
+  return GEOSPH_FLUID_LANES && scratch.lanes && fluids.extent(0) == 1 && !prm.sieve_walls && grid.rows >= P.n;
 }
 
 #if GEOSPH_FLUID_LANES
-void launch_fluid_lanes(const Particles<2>& P, const CellGrid<2>& grid, const FluidTable& fluids,
-                        const WallTable& walls, const SphParams<2>& prm, FluidScratch& scratch) {
-  if (int(scratch.records.extent(0)) < P.n)  // allocation only when the particles outgrow it
-    scratch.records = PackView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::fluid_records")),
-                               P.capacity());
+template <int D>
+void launch_fluid_lanes(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids,
+                        const WallTable& walls, const SphParams<D>& prm, FluidScratch& scratch) {
+  constexpr int W = fluid_record_width<D>;
+  if (scratch.records.extent(0) < std::size_t(P.n) * W)  // allocation only when the particles outgrow it
+    scratch.records = ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::fluid_records")),
+                                 std::size_t(P.capacity()) * W);
   fill_fluid_records(P, scratch.records);
   with_kernel_type(prm.kernel.type, [&](auto kernel) {
     constexpr KernelType K = decltype(kernel)::value;
-    constexpr int L = FluidLanes<false, K>::L;
+    constexpr int L = FluidLanes<D, false, K>::L;
     const Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>> blocks(0, (P.fluid_end() - P.fluid_begin() + L - 1) / L);
     if (P.coupling_fields)
       Kokkos::parallel_for("geosph::sph::fluid_rates_porous_lanes", blocks,
-                           FluidLanes<true, K>{{P, grid, fluids, walls, prm}, scratch.records});
+                           FluidLanes<D, true, K>{{P, grid, fluids, walls, prm}, scratch.records});
     else
       Kokkos::parallel_for("geosph::sph::fluid_rates_lanes", blocks,
-                           FluidLanes<false, K>{{P, grid, fluids, walls, prm}, scratch.records});
+                           FluidLanes<D, false, K>{{P, grid, fluids, walls, prm}, scratch.records});
   });
 }
-void launch_fluid_lanes(const Particles<3>&, const CellGrid<3>&, const FluidTable&, const WallTable&,
-                        const SphParams<3>&, FluidScratch&) {}
 #endif
 
 template <int D>

@@ -1,6 +1,6 @@
 // Launcher: density rate and acceleration of every fluid particle (one gather over neighbours,
 // each physical term from its own header; each particle writes only itself). The functor is in
-// fluid_gather.hpp; in 2D on AVX-512 hosts the gather runs as SIMD lanes across particles
+// fluid_gather.hpp; on AVX-512 hosts the gather runs as SIMD lanes across particles
 // (fluid_lanes.hpp).
 #pragma once
 #include "core/materials.hpp"
@@ -10,11 +10,11 @@
 
 namespace geosph {
 
-// What the gather keeps between calls: the records the 2D SIMD lanes read their neighbours from
+// What the gather keeps between calls: the records the SIMD lanes read their neighbours from
 // (sph/fluid_lanes.hpp; allocated when the particles outgrow them, rewritten at each call).
 // lanes = false runs the scalar gather instead, where the lanes would run (tests compare the two).
 struct FluidScratch {
-  Kokkos::View<Real* [8]> records;
+  ScalarView records;
   bool lanes = true;
 };
 

@@ -1,5 +1,5 @@
-// The 2D water gather as SIMD lanes across particles (sph/fluid_lanes.hpp) against the scalar
-// gather over the same rows (water alone, and water in soil): the same pairs in the same order, so the density rates and
+// The water gather as SIMD lanes across particles (sph/fluid_lanes.hpp) against the gather it
+// replaces over the same rows (2D: the scalar loop, 3D: the SIMD rows; water alone, and water in soil): the same pairs in the same order, so the density rates and
 // accelerations agree to rounding (the lanes contract other products into FMAs). A lane reading
 // the wrong neighbour, field or mask, or a block's particles mixed up, moves them by O(1).
 #include <gtest/gtest.h>
@@ -22,7 +22,8 @@ struct Rates {
   std::vector<double> drho, a, grad_p;  // grad_p: soil and water in one case
 };
 
-Rates rates(Simulation<2>& sim, bool lanes) {
+template <int D>
+Rates rates(Simulation<D>& sim, bool lanes) {
   auto& P = sim.particle_views();
   FluidScratch scratch;
   scratch.lanes = lanes;
@@ -32,15 +33,12 @@ Rates rates(Simulation<2>& sim, bool lanes) {
   Rates r;
   for (int i = P.fluid_begin(); i < P.fluid_end(); ++i) {
     r.drho.push_back(drho(i));
-    r.a.push_back(a(i, 0));
-    r.a.push_back(a(i, 1));
+    for (int c = 0; c < D; ++c) r.a.push_back(a(i, c));
   }
   if (P.coupling_fields) {
     auto g = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.grad_p);
-    for (int i = P.fluid_begin(); i < P.fluid_end(); ++i) {
-      r.grad_p.push_back(g(i, 0));
-      r.grad_p.push_back(g(i, 1));
-    }
+    for (int i = P.fluid_begin(); i < P.fluid_end(); ++i)
+      for (int c = 0; c < D; ++c) r.grad_p.push_back(g(i, c));
   }
   return r;
 }
@@ -55,14 +53,18 @@ double relative_difference(const std::vector<double>& x, const std::vector<doubl
   return diff / scale;
 }
 
-void expect_lanes_match_scalar(Simulation<2>& sim) {
+// tail: the case's water should end in a partial block (the scalar tail).
+template <int D>
+void expect_lanes_match_scalar(Simulation<D>& sim, bool tail = true) {
   if (!GEOSPH_ROW_COLLECT_SIMD || !std::is_same<Real, double>::value)
     GTEST_SKIP() << "the lanes need AVX-512 and double precision (this build runs the scalar gather alone)";
   ASSERT_GE(sim.grid().rows, sim.particle_views().n) << "every particle needs a Verlet row for the lanes to run";
   const Rates scalar = rates(sim, false), lanes = rates(sim, true);
   ASSERT_EQ(lanes.a.size(), scalar.a.size());
-  EXPECT_NE((sim.particle_views().fluid_end() - sim.particle_views().fluid_begin()) % 8, 0)
-      << "the case should end in a partial block (the scalar tail)";
+  if (tail) {
+    EXPECT_NE((sim.particle_views().fluid_end() - sim.particle_views().fluid_begin()) % 8, 0)
+        << "the case should end in a partial block (the scalar tail)";
+  }
   // rounding only: a few hundred roundings a sum, each of relative size 1e-16 (measured 4e-16 to 2e-14)
   const double e_drho = relative_difference(lanes.drho, scalar.drho), e_a = relative_difference(lanes.a, scalar.a);
   EXPECT_LT(e_drho, 1e-12);
@@ -125,6 +127,23 @@ TEST(FluidLanes, MatchTheScalarGatherAcrossAPeriodicSeam) {
 // block on its slope with water in its pores and the flume's water beside it.
 TEST(FluidLanes, MatchTheScalarGatherWithSoilInTheWater) {
   Simulation<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml", {"dp=0.008"}));
+  sim.initialise();
+  sim.advance(sim.next_dt());
+  ASSERT_TRUE(sim.particle_views().coupling_fields);
+  expect_lanes_match_scalar(sim);
+}
+
+// 3D: the dam break slab (periodic across its depth) 100 steps in, and the submerged soil column
+// (soil and water) one step in; the reference is the 3D gather over SIMD rows.
+TEST(FluidLanes, MatchTheRowGatherInA3DDamBreak) {
+  Simulation<3> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/dam_break_3d.toml", {"dp=a/16"}));
+  sim.initialise();
+  for (int s = 0; s < 100; ++s) sim.advance(sim.next_dt());
+  expect_lanes_match_scalar(sim, false);  // whole blocks (the submerged column has a tail)
+}
+
+TEST(FluidLanes, MatchTheRowGatherWithSoilInTheWater3D) {
+  Simulation<3> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/submerged_column_3d.toml", {}));
   sim.initialise();
   sim.advance(sim.next_dt());
   ASSERT_TRUE(sim.particle_views().coupling_fields);
