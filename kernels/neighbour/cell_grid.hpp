@@ -88,8 +88,9 @@ struct CellGrid {
   static constexpr int row_lanes = GEOSPH_ROW_LANES;
   // The fluid's sums over rows run as SIMD loops in 3D only: in 2D a row (~23 entries) is too
   // short for its gathers to pay (bench/README.md: 2D fluid gather 4.0 -> 4.4 ms, 3D 13.4 -> 8.8
-  // ms). The 2D soil law, with more arithmetic a gathered value, runs its rows as SIMD loops
-  // (soil/soil_rates.cpp).
+  // ms); on AVX-512 hosts in double the fluid runs SIMD lanes across particles instead, in 2D and
+  // 3D (sph/fluid_lanes.hpp). The 2D soil law, with more arithmetic a gathered value, runs its
+  // rows as SIMD loops (soil/soil_rates.cpp).
   static constexpr bool simd_rows = D == 3;
   KOKKOS_INLINE_FUNCTION static int padded_count(int count) { return (count + row_lanes - 1) / row_lanes * row_lanes; }
 
