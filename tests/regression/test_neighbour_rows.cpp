@@ -15,6 +15,7 @@
 
 #include "case/case.hpp"
 #include "sim/simulation.hpp"
+#include "support/relative_gap.hpp"
 
 namespace geosph {
 namespace {
@@ -27,16 +28,6 @@ std::vector<double> host_copy(const V& view, int n) {
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < cols; ++k) out.push_back(double(h.data()[std::size_t(i) * cols + k]));
   return out;
-}
-
-// Largest difference between the two runs' values of one field, relative to its largest value.
-double relative_gap(const std::vector<double>& a, const std::vector<double>& b) {
-  double gap = 0, scale = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    gap = std::max(gap, std::fabs(a[k] - b[k]));
-    scale = std::max(scale, std::fabs(a[k]));
-  }
-  return scale > 0 ? gap / scale : gap;
 }
 
 template <int D>
@@ -75,7 +66,7 @@ void check_case(const std::string& name, const std::vector<std::string>& sets) {
   g.rows = rows;
   const char* names[] = {"acceleration", "density rate", "stress rate", "coupling force"};
   for (std::size_t f = 0; f < with_rows.size(); ++f) {
-    const double gap = relative_gap(with_rows[f], with_cells[f]);
+    const double gap = relative_gap(with_cells[f], with_rows[f]);  // relative to the rows' values
     std::printf("%s: %s through the rows vs a cell scan, largest gap %.2e of its largest value\n",
                 name.c_str(), names[f], gap);
     EXPECT_LT(gap, 1e-11) << name << ": " << names[f];

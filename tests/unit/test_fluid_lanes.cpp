@@ -14,6 +14,7 @@
 #include "neighbour/row_collect_simd.hpp"
 #include "sim/simulation.hpp"
 #include "sph/fluid_rates.hpp"
+#include "support/relative_gap.hpp"
 
 namespace geosph {
 namespace {
@@ -43,16 +44,6 @@ Rates rates(Simulation<D>& sim, bool lanes) {
   return r;
 }
 
-// Largest difference relative to the largest magnitude of the scalar gather's values.
-double relative_difference(const std::vector<double>& x, const std::vector<double>& ref) {
-  double diff = 0, scale = 0;
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    diff = std::max(diff, std::abs(x[k] - ref[k]));
-    scale = std::max(scale, std::abs(ref[k]));
-  }
-  return diff / scale;
-}
-
 // tail: the case's water should end in a partial block (the scalar tail).
 template <int D>
 void expect_lanes_match_scalar(Simulation<D>& sim, bool tail = true) {
@@ -66,12 +57,12 @@ void expect_lanes_match_scalar(Simulation<D>& sim, bool tail = true) {
         << "the case should end in a partial block (the scalar tail)";
   }
   // rounding only: a few hundred roundings a sum, each of relative size 1e-16 (measured 4e-16 to 2e-14)
-  const double e_drho = relative_difference(lanes.drho, scalar.drho), e_a = relative_difference(lanes.a, scalar.a);
+  const double e_drho = relative_gap(lanes.drho, scalar.drho), e_a = relative_gap(lanes.a, scalar.a);
   EXPECT_LT(e_drho, 1e-12);
   EXPECT_LT(e_a, 1e-12);
   std::printf("lanes against scalar: density rate %.2e, acceleration %.2e (relative to the largest)\n", e_drho, e_a);
   if (sim.particle_views().coupling_fields) {
-    const double e_g = relative_difference(lanes.grad_p, scalar.grad_p);
+    const double e_g = relative_gap(lanes.grad_p, scalar.grad_p);
     EXPECT_LT(e_g, 1e-12);
     std::printf("  pressure gradient %.2e\n", e_g);
   }
