@@ -1,13 +1,9 @@
 // The water gather as SIMD lanes across particles (host CPUs with AVX-512, double precision):
-// the L = 8 particles of a block walk their Verlet rows in lockstep, lane l summing particle
-// i0 + l's row in row order. At each row position the 8 neighbours' records (written by
-// fill_fluid_records before the pass) are loaded and transposed, 8 loads and 24 permutes a record
-// block where a SIMD row gathers a field at a time; the pair law is FluidRates::pair, reading the
-// neighbour through a Lanes source. A 2D record is x, y, v, vg, rho, p (8 values; the mass, kind
-// and porosity read one by one), a 3D record x, v, rho, p and vg, m, kind, porosity (16 values,
-// two blocks). The row positions run in chunks: first every position's records, then in a loop
-// of their own the positions' separations, square roots and kernel factors (the head of each
-// pair's dependency chain, which otherwise stalled the law's loop), then the law.
+// the 8 particles of a block walk their Verlet rows in lockstep (neighbour/row_lanes.hpp), and the
+// pair law is FluidRates::pair, reading the neighbour through a Lanes source. A 2D record is x, y,
+// v, vg, rho, p (8 values, written by fill_fluid_records before the pass; the mass, kind and
+// porosity read one by one), a 3D record x, v, rho, p and vg, m, kind, porosity (16 values, two
+// blocks).
 // A sum over a 2D row of ~22 entries did not pay as one SIMD loop (its lanes were the row's
 // entries); across particles the lanes fill, and no horizontal sum is left (bench/README.md).
 // Runs for one fluid without sieve walls (FluidRates<D, Porous, true, K>; Porous: soil and water
@@ -16,16 +12,12 @@
 #include <cstddef>
 #include <type_traits>
 
-#include "neighbour/row_collect_simd.hpp"
+#include "neighbour/row_lanes.hpp"
 #include "sph/fluid_gather.hpp"
 
 // The lanes are built for host CPUs with AVX-512 in double precision; elsewhere the scalar
 // gather runs alone.
-#if GEOSPH_ROW_COLLECT_SIMD && !defined(GEOSPH_REAL_FLOAT)
-#define GEOSPH_FLUID_LANES 1
-#else
-#define GEOSPH_FLUID_LANES 0
-#endif
+#define GEOSPH_FLUID_LANES GEOSPH_ROW_LANES_ACROSS
 
 namespace geosph {
 
@@ -124,11 +116,8 @@ struct FluidLanes {
     u.diff = diffusion_coefficients(law.prm, u.f);
     alignas(64) Real sx[D][L], sv[D][L], srho[L], sp[L], sinv[L], sn[L], strue[L];
     alignas(64) Real acc[N][L] = {};
-    int cnt[L], longest = 0;
     for (int l = 0; l < L; ++l) {
       const int i = i0 + l;
-      cnt[l] = grid.row_count(i);
-      longest = cnt[l] > longest ? cnt[l] : longest;
       for (int a = 0; a < D; ++a) {
         sx[a][l] = P.x(i, a);
         sv[a][l] = P.v(i, a);
@@ -140,89 +129,50 @@ struct FluidLanes {
       strue[l] = srho[l] / sn[l];
     }
     const Real radius2 = grid.support2;
-    Real period[D], half[D];
-    for (int a = 0; a < D; ++a) {
-      period[a] = grid.periodic[a] ? grid.length[a] : Real(0);
-      half[a] = Real(0.5) * grid.length[a];
-    }
-    const int* nbr = grid.row_nbr.data();
-    const std::size_t stride = std::size_t(grid.row_stride);
-    const Real* rec = records.data();
     const int* kind = P.kind.data();
     const Real* mass = P.m.data();
     const Real* porosity = Porous ? P.porosity.data() : nullptr;
-    const KernelGradientFactor<D, K> factor{law.prm.kernel};
     constexpr int C = D == 2 ? 32 : 16;  // row positions a chunk (the buffers stay on the stack)
     constexpr int B = W / 8;             // record blocks
-    alignas(64) Real t[C][B][8 * L], mk[C][L], kd[C][L], pn[C][L];
-    alignas(64) Real rd[C][D][L], r2s[C][L], rs[C][L], fs[C][L];
-    for (int k0 = 0; k0 < longest; k0 += C) {
-      const int nk = longest - k0 < C ? longest - k0 : C;
-      for (int q = 0; q < nk; ++q) {
-        const int k = k0 + q;
-        int js[L];
-        for (int l = 0; l < L; ++l)  // past its row's end a lane reads itself, at distance 0, kept by none
-          js[l] = k < cnt[l] ? nbr[std::size_t(i0 + l) * stride + std::size_t(k)] : i0 + l;
-        for (int h = 0; h < B; ++h) {
-          const Real* at[L];
-          for (int l = 0; l < L; ++l) at[l] = rec + std::size_t(js[l]) * W + 8 * h;
-          transpose_8x8_avx512(at, t[q][h]);
-        }
-        if constexpr (D == 2) {
-          for (int l = 0; l < L; ++l) {
-            kd[q][l] = Real(kind[js[l]]);
-            mk[q][l] = mass[js[l]];
-            pn[q][l] = Porous ? porosity[js[l]] : Real(1);
-          }
-        }
-      }
-      for (int q = 0; q < nk; ++q) {
-#pragma omp simd simdlen(8)
+    alignas(64) Real mk[C][L], kd[C][L], pn[C][L];
+    auto fetch = [&](int q, const int (&js)[L]) GEOSPH_INLINE_LAMBDA {
+      if constexpr (D == 2) {
         for (int l = 0; l < L; ++l) {
-          Real r2 = 0;
-          GEOSPH_UNROLL
-          for (int a = 0; a < D; ++a) {  // minimum image, branch-free, as CellGrid::sum_row
-            const Real d = sx[a][l] - t[q][0][a * L + l];
-            const Real da = d - period[a] * (Real(d > half[a]) - Real(d < -half[a]));
-            rd[q][a][l] = da;
-            r2 = a == 0 ? da * da : r2 + da * da;
-          }
-          const Real r = math::sqrt(r2);
-          r2s[q][l] = r2;
-          rs[q][l] = r;
-          fs[q][l] = factor(r);
+          kd[q][l] = Real(kind[js[l]]);
+          mk[q][l] = mass[js[l]];
+          pn[q][l] = Porous ? porosity[js[l]] : Real(1);
         }
       }
-      for (int q = 0; q < nk; ++q) {
+    };
+    auto pairs = [&](const RowLaneChunk<D, W, C>& ch, int q) GEOSPH_INLINE_LAMBDA {
 #pragma omp simd simdlen(8)
-        for (int l = 0; l < L; ++l) {
-          Self s;  // field by field: a copy of u as a whole keeps the loop from vectorising
-          s.mat = u.mat;
-          s.f.c0 = u.f.c0;  // the only material fields the law reads
-          s.diff.scale = u.diff.scale;
-          s.diff.hydrostatic = u.diff.hydrostatic;
-          s.n = sn[l];
-          s.rho = srho[l];
-          s.p = sp[l];
-          s.inv_rho = sinv[l];
-          s.rho_true = strue[l];
-          Vec<D> rij;
-          GEOSPH_UNROLL
-          for (int a = 0; a < D; ++a) {
-            s.x[a] = sx[a][l];
-            s.v[a] = sv[a][l];
-            rij[a] = rd[q][a][l];
-          }
-          const Real r2 = r2s[q][l];
-          Real c[N];
-          // j = -1: with one fluid the law reads the neighbour only through the source
-          law.template pair<true, Lanes, true>(s, -1, rij, rs[q][l], (r2 < radius2) & (r2 > Real(0)), c, fs[q][l],
-                                               Lanes{t[q][0], t[q][B - 1], mk[q], kd[q], pn[q], l});
-          GEOSPH_UNROLL
-          for (int m = 0; m < N; ++m) acc[m][l] += c[m];
+      for (int l = 0; l < L; ++l) {
+        Self s;  // field by field: a copy of u as a whole keeps the loop from vectorising
+        s.mat = u.mat;
+        s.f.c0 = u.f.c0;  // the only material fields the law reads
+        s.diff.scale = u.diff.scale;
+        s.diff.hydrostatic = u.diff.hydrostatic;
+        s.n = sn[l];
+        s.rho = srho[l];
+        s.p = sp[l];
+        s.inv_rho = sinv[l];
+        s.rho_true = strue[l];
+        Vec<D> rij;
+        GEOSPH_UNROLL
+        for (int a = 0; a < D; ++a) {
+          s.x[a] = sx[a][l];
+          s.v[a] = sv[a][l];
+          rij[a] = ch.rd[q][a][l];
         }
+        Real c[N];
+        // j = -1: with one fluid the law reads the neighbour only through the source
+        law.template pair<true, Lanes, true>(s, -1, rij, ch.r[q][l], ch.keep(q, l, radius2), c, ch.F[q][l],
+                                             Lanes{ch.t[q][0], ch.t[q][B - 1], mk[q], kd[q], pn[q], l});
+        GEOSPH_UNROLL
+        for (int m = 0; m < N; ++m) acc[m][l] += c[m];
       }
-    }
+    };
+    walk_rows_as_lanes<D, W, C>(grid, i0, records.data(), sx, KernelGradientFactor<D, K>{law.prm.kernel}, fetch, pairs);
     for (int l = 0; l < L; ++l) {
       const int i = i0 + l;
       P.drho(i) = acc[0][l];
