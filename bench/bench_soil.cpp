@@ -90,14 +90,18 @@ void BM_ArtificialStress(benchmark::State& state) {
 }
 
 // The soil gather: continuity, stress divergence, artificial stress and viscosity, wall traction,
-// velocity gradient, stress rate — everything per soil particle in one neighbour loop.
-template <int D>
+// velocity gradient, stress rate — everything per soil particle in one neighbour loop (in 2D on
+// AVX-512 hosts the SIMD lanes across particles, soil/soil_lanes.hpp); BM_SoilRatesRows: the
+// SIMD rows they replace there.
+template <int D, bool Lanes = true>
 void BM_SoilRates(benchmark::State& state) {
   auto sim = column_collapse<D>(int(state.range(0)));
   const Particles<D>& P = sim->particle_views();
   const double pairs = soil_interactions(*sim);
+  SoilScratch scratch;
+  scratch.lanes = Lanes;
   for (auto _ : state) {
-    compute_soil_rates(P, sim->grid(), sim->soil_table(), sim->wall_table(), sim->sph_params());
+    compute_soil_rates(P, sim->grid(), sim->soil_table(), sim->wall_table(), sim->sph_params(), scratch);
     Kokkos::fence();
   }
   state.SetItemsProcessed(state.iterations() * (P.soil_end() - P.soil_begin()));
@@ -122,6 +126,11 @@ BENCHMARK_TEMPLATE(BM_SoilStressRate, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_PlasticReturn, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_ArtificialStress, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_SoilRates, 2) GEOSPH_SIZES_2D;
+template <int D>
+void BM_SoilRatesRows(benchmark::State& state) {
+  BM_SoilRates<D, false>(state);
+}
+BENCHMARK_TEMPLATE(BM_SoilRatesRows, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_SoilFullStep, 2) GEOSPH_SIZES_2D;
 BENCHMARK_TEMPLATE(BM_SoilStressRate, 3) GEOSPH_SIZES_3D;
 BENCHMARK_TEMPLATE(BM_ArtificialStress, 3) GEOSPH_SIZES_3D;

@@ -24,6 +24,7 @@ endfunction()
 
 geosph_gtest(unit_neighbour unit/test_neighbour.cpp)
 geosph_gtest(unit_fluid_lanes unit/test_fluid_lanes.cpp)
+geosph_gtest(unit_soil_lanes unit/test_soil_lanes.cpp)
 geosph_gtest(unit_kernels unit/test_kernels.cpp unit/test_particles.cpp unit/test_gauge.cpp)
 geosph_gtest(unit_case unit/test_case.cpp unit/test_convergence.cpp unit/test_fill.cpp)
 geosph_gtest(unit_coupling unit/test_coupling.cpp)
@@ -97,5 +98,5 @@ set_tests_properties(cli_bad_input cli_thread_determinism cli_interrupt cli_swee
                      ENVIRONMENT "OMP_PROC_BIND=false" LABELS cli)
 # Quick tests (seconds each): what CI also runs in the float and debug presets.
 set_tests_properties(cli_bad_input cli_interrupt cli_bootstrap_missing_package PROPERTIES LABELS "cli;quick")
-set_tests_properties(unit_neighbour unit_fluid_lanes unit_kernels unit_case unit_coupling unit_soil_kernels unit_dem_contact
+set_tests_properties(unit_neighbour unit_fluid_lanes unit_soil_lanes unit_kernels unit_case unit_coupling unit_soil_kernels unit_dem_contact
                      PROPERTIES LABELS "unit;quick")

@@ -45,16 +45,11 @@ struct SoilRates {
     return in_plane | (t.zz != Real(0)) | (t.xz != Real(0)) | (t.yz != Real(0));
   }
 
-  // What the masked law reads of the particle itself.
-  struct Own {
-    Vec<D> v;
+  // The particle's own state, read once.
+  struct Self {
+    Vec<D> x, v;
     Real rho, inv_rho;
     SymTensor sig;
-  };
-
-  // The particle's own state, read once.
-  struct Self : Own {
-    Vec<D> x;
     SoilMaterial s;
     SymTensor R;
     bool tension;
@@ -92,16 +87,16 @@ struct SoilRates {
   KOKKOS_FORCEINLINE_FUNCTION static Real soil_density_rate(Real m_j, const Vec<D>& v_ij, const Vec<D>& gradW) {
     return continuity_term(m_j, v_ij, gradW);
   }
-  KOKKOS_FORCEINLINE_FUNCTION static Vec<D> soil_stress(const Own& s, Real vol_j, const SymTensor& sig_j,
-                                                        const Vec<D>& gradW) {
+  KOKKOS_FORCEINLINE_FUNCTION static Vec<D> soil_stress(Real inv_rho_i, const SymTensor& sig_i, Real vol_j,
+                                                        const SymTensor& sig_j, const Vec<D>& gradW) {
     // m_j (sigma_i + sigma_j) / (rho_i rho_j) = V_j (sigma_i + sigma_j) / rho_i, walls included
-    return stress_acceleration<D>(vol_j * s.inv_rho, s.sig + sig_j, gradW);
+    return stress_acceleration<D>(vol_j * inv_rho_i, sig_i + sig_j, gradW);
   }
   template <bool Select>
-  KOKKOS_FORCEINLINE_FUNCTION static Vec<D> soil_viscous(const Own& s, const SphParams<D>& visc, Real c_p, Real m_j,
+  KOKKOS_FORCEINLINE_FUNCTION static Vec<D> soil_viscous(Real rho_i, const SphParams<D>& visc, Real c_p, Real m_j,
                                                          Real rho_j, const Vec<D>& v_ij, const Vec<D>& r_ij, Real r,
                                                          const Vec<D>& gradW) {
-    return viscous_acceleration<D, Select>(visc, m_j, c_p, Real(0.5) * (s.rho + rho_j), v_ij, r_ij, r, gradW);
+    return viscous_acceleration<D, Select>(visc, m_j, c_p, Real(0.5) * (rho_i + rho_j), v_ij, r_ij, r, gradW);
   }
   // The artificial stress between soil particles i and j, added to f where one is in tension.
   KOKKOS_FORCEINLINE_FUNCTION void add_tension(const Self& s, int j, Real r, const Vec<D>& gradW, Vec<D>& f) const {
@@ -139,32 +134,40 @@ struct SoilRates {
 
   // A masked lane: soil neighbour j's terms (zero for any other entry, branch-free), and whether
   // the scalar pass must see j (a wall, or soil whose stress may be in tension: the bound
-  // artificial_stress tests). visc, c_p: particle i's soil's viscosity. Src: where j's fields are
+  // artificial_stress tests). Particle i's velocity, density, 1 / density and in-plane stress come
+  // as values (a struct of them, in a SIMD lane across particles, stayed in memory as a strided
+  // array and kept the loop scalar); visc, c_p: its soil's viscosity. Src: where j's fields are
   // read; GivenF: F_given is the kernel gradient factor at r (the lanes compute it beforehand).
   template <class Src = Views, bool GivenF = false>
-  KOKKOS_FORCEINLINE_FUNCTION void lane(const Own& s, const SphParams<D>& visc, Real c_p, int j, const Vec<D>& r_ij,
-                                        Real r, bool keep, Real (&c)[N], Real F_given = Real(0),
-                                        const Src& src = Src{}) const {
+  KOKKOS_FORCEINLINE_FUNCTION void lane(Vec<D> v_i, Real rho_i, Real inv_rho_i, Real sxx, Real syy, Real sxy,
+                                        const SphParams<D>& visc, Real c_p, int j, Vec<D> r_ij, Real r, bool keep,
+                                        Real (&c)[N], Real F_given = Real(0), const Src& src = Src{}) const {
     static_assert(D == 2, "the masked soil law is 2D");
     const bool soil = src.is(P, j, Kind::Soil), wall = src.is(P, j, Kind::Wall);
     const Real dW = GivenF ? F_given : prm.kernel.template dWdr_over_r_as<K>(r);
     const Real F = (keep & soil) ? dW : Real(0);
     const Vec<D> gradW = F * r_ij;
-    const Vec<D> v_ij = s.v - src.v(P, j);
+    const Vec<D> v_ij = v_i - src.v(P, j);
     const SymTensor sig_j = src.sigma(P, j);  // (the out-of-plane components are dead: not read)
     const Real m_j = src.m(P, j), vol_j = src.vol(P, j);
+    SymTensor sig_i;
+    sig_i.xx = sxx;
+    sig_i.yy = syy;
+    sig_i.xy = sxy;
+    sig_i.zz = sig_i.xz = sig_i.yz = Real(0);  // out of plane: not read by the 2D law
     c[0] = soil_density_rate(m_j, v_ij, gradW);
     const Vec<D> f =
-        soil_stress(s, vol_j, sig_j, gradW) + soil_viscous<true>(s, visc, c_p, m_j, src.rho(P, j), v_ij, r_ij, r, gradW);
+        soil_stress(inv_rho_i, sig_i, vol_j, sig_j, gradW) +
+        soil_viscous<true>(rho_i, visc, c_p, m_j, src.rho(P, j), v_ij, r_ij, r, gradW);
     c[1] = f[0];
     c[2] = f[1];
     const auto t = VelocityGradientSum<D>::terms_2d(vol_j, -v_ij, r_ij, gradW);
     GEOSPH_UNROLL
     for (int k = 0; k < 7; ++k) c[3 + k] = t.t[k];
-    c[10] = Real(keep & soil);
+    c[10] = (keep & soil) ? Real(1) : Real(0);  // (selects: a conversion from int halved the lanes' vectors)
     const Real ax = math::fabs(sig_j.xy);
     const bool maybe_tension = math::max(sig_j.xx + ax, sig_j.yy + ax) > Real(0);
-    c[11] = Real(keep & (wall | (soil & maybe_tension)));
+    c[11] = (keep & (wall | (soil & maybe_tension))) ? Real(1) : Real(0);
   }
 
   KOKKOS_INLINE_FUNCTION Self self(int i) const {
@@ -202,9 +205,9 @@ struct SoilRates {
         const Vec<D> v_ij = s.v - load<D>(P.v, j);
         u.drho += soil_density_rate(P.m(j), v_ij, gradW);
         u.vg.add(P.vol(j), -v_ij, r_ij, gradW);
-        Vec<D> f = soil_stress(s, P.vol(j), load_tensor(P.sigma, j), gradW);
+        Vec<D> f = soil_stress(s.inv_rho, s.sig, P.vol(j), load_tensor(P.sigma, j), gradW);
         add_tension(s, j, r, gradW, f);
-        f += soil_viscous<false>(s, s.visc, s.s.c_p, P.m(j), P.rho(j), v_ij, r_ij, r, gradW);
+        f += soil_viscous<false>(s.rho, s.visc, s.s.c_p, P.m(j), P.rho(j), v_ij, r_ij, r, gradW);
         u.acc += f;
         ++u.soil_neighbours;
       }
@@ -231,7 +234,7 @@ struct SoilRates {
       if (grid.has_row(i)) {
         Real sum[N] = {};
         auto masked = [&](int j, const Vec<D>& r_ij, Real r, bool keep, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
-          lane(s, s.visc, s.s.c_p, j, r_ij, r, keep, c);
+          lane(s.v, s.rho, s.inv_rho, s.sig.xx, s.sig.yy, s.sig.xy, s.visc, s.s.c_p, j, r_ij, r, keep, c);
         };
         grid.template sum_row_compact<N, false>(s.x, i, masked, sum);
         finish_from_sums(i, s, sum);

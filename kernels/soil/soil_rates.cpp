@@ -2,6 +2,7 @@
 
 #include "soil/artificial_stress.hpp"
 #include "soil/soil_gather.hpp"
+#include "soil/soil_lanes.hpp"
 
 namespace geosph {
 
@@ -97,16 +98,32 @@ struct SoilWallFriction {
 
 template <int D>
 void compute_soil_rates(const Particles<D>& P, const CellGrid<D>& grid, const SoilTable& soils,
-                        const WallTable& walls, const SphParams<D>& prm) {
+                        const WallTable& walls, const SphParams<D>& prm, SoilScratch& scratch) {
   if (P.soil_end() <= P.soil_begin()) return;
   // Each neighbour's volume once a particle, not once a pair (the same operation: bit-identical).
   auto m = P.m, rho = P.rho, vol = P.vol;
   Kokkos::parallel_for("geosph::soil::volumes", Kokkos::RangePolicy<>(0, P.soil_end()),
                        KOKKOS_LAMBDA(int i) { vol(i) = m(i) / rho(i); });
   with_kernel_type(prm.kernel.type, [&](auto kernel) {
+    constexpr KernelType K = decltype(kernel)::value;
+#if GEOSPH_SOIL_LANES
+    // 2D with a Verlet row for every particle: the SIMD lanes across particles (soil_lanes.hpp)
+    if constexpr (D == 2) {
+      if (scratch.lanes && grid.rows >= P.n) {
+        scratch.reserve(std::size_t(P.n), std::size_t(P.capacity()), soil_record_width, "geosph::soil_records");
+        fill_soil_records(P, scratch.records);
+        constexpr int L = SoilLanes<K>::L;
+        Kokkos::parallel_for("geosph::soil::rates_lanes",
+                             Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(
+                                 0, (P.soil_end() - P.soil_begin() + L - 1) / L),
+                             SoilLanes<K>{{P, grid, soils, walls, prm}, scratch.records});
+        return;
+      }
+    }
+#endif
     Kokkos::parallel_for("geosph::soil::rates",
                          Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.soil_begin(), P.soil_end()),
-                         SoilRates<D, decltype(kernel)::value>{P, grid, soils, walls, prm});
+                         SoilRates<D, K>{P, grid, soils, walls, prm});
   });
 }
 
@@ -121,9 +138,9 @@ void apply_soil_wall_friction(const Particles<D>& P, const CellGrid<D>& grid, co
 template void compute_artificial_stress<2>(const Particles<2>&, const SoilTable&);
 template void compute_artificial_stress<3>(const Particles<3>&, const SoilTable&);
 template void compute_soil_rates<2>(const Particles<2>&, const CellGrid<2>&, const SoilTable&,
-                                    const WallTable&, const SphParams<2>&);
+                                    const WallTable&, const SphParams<2>&, SoilScratch&);
 template void compute_soil_rates<3>(const Particles<3>&, const CellGrid<3>&, const SoilTable&,
-                                    const WallTable&, const SphParams<3>&);
+                                    const WallTable&, const SphParams<3>&, SoilScratch&);
 template void apply_soil_wall_friction<2>(const Particles<2>&, const CellGrid<2>&, const WallTable&,
                                           const SphParams<2>&);
 template void apply_soil_wall_friction<3>(const Particles<3>&, const CellGrid<3>&, const WallTable&,

@@ -5,11 +5,13 @@
 //    acceleration (stress divergence, artificial stress, Monaghan viscosity, gravity, wall
 //    traction limited by the wall's slip law), and the stress rate (Jaumann + Hooke + plastic)
 //    from the SPH velocity gradient, with the effective stress (pore water acts through
-//    coupling/). Each particle writes only itself;
+//    coupling/). Each particle writes only itself. The functor is in soil_gather.hpp; on
+//    AVX-512 hosts the 2D gather runs as SIMD lanes across particles (soil_lanes.hpp);
 //  - apply_soil_wall_friction: the Coulomb cap at friction walls, on the sum of every force
 //    on the soil, so it runs after the coupling passes.
 // Soil sees walls and soil; water reaches it only through the coupling passes.
 #pragma once
+#include "core/gather_scratch.hpp"
 #include "core/materials.hpp"
 #include "core/particles.hpp"
 #include "neighbour/cell_grid.hpp"
@@ -17,12 +19,15 @@
 
 namespace geosph {
 
+// The soil gather's records (soil/soil_lanes.hpp).
+using SoilScratch = GatherScratch;
+
 template <int D>
 void compute_artificial_stress(const Particles<D>& P, const SoilTable& soils);
 
 template <int D>
 void compute_soil_rates(const Particles<D>& P, const CellGrid<D>& grid, const SoilTable& soils,
-                        const WallTable& walls, const SphParams<D>& prm);
+                        const WallTable& walls, const SphParams<D>& prm, SoilScratch& scratch);
 
 template <int D>
 void apply_soil_wall_friction(const Particles<D>& P, const CellGrid<D>& grid, const WallTable& walls,

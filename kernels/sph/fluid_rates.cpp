@@ -21,9 +21,7 @@ template <int D>
 void launch_fluid_lanes(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids,
                         const WallTable& walls, const SphParams<D>& prm, FluidScratch& scratch) {
   constexpr int W = fluid_record_width<D>;
-  if (scratch.records.extent(0) < std::size_t(P.n) * W)  // allocation only when the particles outgrow it
-    scratch.records = ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::fluid_records")),
-                                 std::size_t(P.capacity()) * W);
+  scratch.reserve(std::size_t(P.n), std::size_t(P.capacity()), W, "geosph::fluid_records");
   fill_fluid_records(P, scratch.records);
   with_kernel_type(prm.kernel.type, [&](auto kernel) {
     constexpr KernelType K = decltype(kernel)::value;

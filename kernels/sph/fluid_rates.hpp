@@ -3,6 +3,7 @@
 // fluid_gather.hpp; on AVX-512 hosts the gather runs as SIMD lanes across particles
 // (fluid_lanes.hpp).
 #pragma once
+#include "core/gather_scratch.hpp"
 #include "core/materials.hpp"
 #include "core/particles.hpp"
 #include "neighbour/cell_grid.hpp"
@@ -10,13 +11,8 @@
 
 namespace geosph {
 
-// What the gather keeps between calls: the records the SIMD lanes read their neighbours from
-// (sph/fluid_lanes.hpp; allocated when the particles outgrow them, rewritten at each call).
-// lanes = false runs the scalar gather instead, where the lanes would run (tests compare the two).
-struct FluidScratch {
-  ScalarView records;
-  bool lanes = true;
-};
+// The water gather's records (sph/fluid_lanes.hpp).
+using FluidScratch = GatherScratch;
 
 template <int D>
 void compute_fluid_rates(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids,

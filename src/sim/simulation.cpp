@@ -444,7 +444,7 @@ void Simulation<D>::evaluate_forces(double t) {
   extrapolate_wall_state(P_, grid_, fluids_, walls_, soils_, prm_);
   compute_artificial_stress(P_, soils_);
   compute_fluid_rates(P_, grid_, fluids_, walls_, prm_, fluid_scratch_);
-  compute_soil_rates(P_, grid_, soils_, walls_, prm_);
+  compute_soil_rates(P_, grid_, soils_, walls_, prm_, soil_scratch_);
   if (coupled()) {
     cp_.dt = prm_.dt;
     compute_interaction(P_, grid_, grid_s_, soils_, walls_, cp_);
@@ -495,7 +495,7 @@ void Simulation<D>::evaluate_soil_forces(double t) {
   build_cell_list(grid_s_, P_.x, P_.soil_end());  // storage order: walls, then soil
   extrapolate_wall_state(P_, grid_s_, fluids_, walls_, soils_, prm_, true);
   compute_artificial_stress(P_, soils_);
-  compute_soil_rates(P_, grid_s_, soils_, walls_, prm_);
+  compute_soil_rates(P_, grid_s_, soils_, walls_, prm_, soil_scratch_);
   add_held_coupling_force(P_, soils_);
   apply_soil_wall_friction(P_, grid_s_, walls_, prm_);
 }

@@ -14,6 +14,7 @@
 #include "io/snapshot.hpp"
 #include "neighbour/cell_grid.hpp"
 #include "neighbour/reorder.hpp"
+#include "soil/soil_rates.hpp"
 #include "sph/fluid_rates.hpp"
 #include "sph/sph_params.hpp"
 
@@ -121,6 +122,7 @@ class Simulation {
   double skin_ = 0;      // Verlet skin (m)
   bool rows_stale_ = true;  // particles reordered or removed since the rows were built
   FluidScratch fluid_scratch_;          // the water gather's records (sph/fluid_rates.hpp)
+  SoilScratch soil_scratch_;            // the soil gather's (soil/soil_rates.hpp)
   ReorderScratch<D> reorder_scratch_;  // kept between reorders: they allocate nothing after the first
   bool hold_neighbours_ = false;  // evaluate_forces_for_test(false)
   long row_builds_ = 0;

@@ -120,7 +120,8 @@ TEST(SoilSph, PrestressedBlockInRigidRotationIsObjective) {
     Kokkos::deep_copy(P.v, hv);
     Kokkos::deep_copy(P.sigma, hs);
     build_cell_list(sim.grid(), P.x, n);
-    compute_soil_rates(P, sim.grid(), sim.soil_table(), sim.wall_table(), sim.sph_params());
+    SoilScratch scratch;
+    compute_soil_rates(P, sim.grid(), sim.soil_table(), sim.wall_table(), sim.sph_params(), scratch);
     auto d = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.dsigma);
     for (int i = 0; i < n; ++i)
       for (int q = 0; q < 6; ++q) k[i][q] = d(i, q);

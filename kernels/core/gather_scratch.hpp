@@ -1,0 +1,25 @@
+// What a gather keeps between calls: the records its SIMD lanes across particles read the
+// neighbours from (neighbour/row_lanes.hpp; allocated when the particles outgrow them, rewritten
+// at each call). lanes = false runs the gather the lanes replace, where they would run (tests
+// compare the two).
+#pragma once
+#include <cstddef>
+#include <string>
+
+#include "core/particles.hpp"
+
+namespace geosph {
+
+struct GatherScratch {
+  ScalarView records;
+  bool lanes = true;
+
+  // Room for n records of width values (capacity of them when it grows).
+  void reserve(std::size_t n, std::size_t capacity, int width, const char* name) {
+    if (records.extent(0) < n * std::size_t(width))
+      records = ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(name)),
+                           capacity * std::size_t(width));
+  }
+};
+
+}  // namespace geosph
