@@ -14,11 +14,11 @@ struct GatherScratch {
   ScalarView records;
   bool lanes = true;
 
-  // Room for n records of width values (capacity of them when it grows).
+  // Room for n records of width values (capacity of them when it grows), zeroed when allocated: a
+  // gather may leave the records of particles it never reads the fields of (masked out) unwritten,
+  // and they must hold finite values.
   void reserve(std::size_t n, std::size_t capacity, int width, const char* name) {
-    if (records.extent(0) < n * std::size_t(width))
-      records = ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(name)),
-                           capacity * std::size_t(width));
+    if (records.extent(0) < n * std::size_t(width)) records = ScalarView(std::string(name), capacity * std::size_t(width));
   }
 };
 

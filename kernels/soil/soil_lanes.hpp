@@ -19,14 +19,15 @@ namespace geosph {
 
 constexpr int soil_record_width = 8;
 
-// Writes the records of particles [0, n) (every kind a row may hold) to rec (n x 8 values); the
-// volumes P.vol must be current.
+// Writes the records of the walls and the soil, particles [0, soil_end), to rec (8 values each;
+// the volumes P.vol must be current). A soil row may also hold water, whose terms the lanes mask
+// out: its records are left as they were (zero from the allocation, or a former particle's).
 template <int D>
 void fill_soil_records(const Particles<D>& P, const ScalarView& rec) {
   static_assert(D == 2, "2D soil records");
   const Particles<D> Q = P;
   Kokkos::parallel_for(
-      "geosph::soil::records", Kokkos::RangePolicy<>(0, P.n), KOKKOS_LAMBDA(int i) {
+      "geosph::soil::records", Kokkos::RangePolicy<>(0, P.soil_end()), KOKKOS_LAMBDA(int i) {
         Real* r = &rec(std::size_t(i) * soil_record_width);  // x, y, vx, vy, V, sxx, syy, sxy
         for (int a = 0; a < 2; ++a) {
           r[a] = Q.x(i, a);
