@@ -92,7 +92,8 @@ struct SoilLanes {
 
   // The law at row position q of a chunk, every lane.
   KOKKOS_FORCEINLINE_FUNCTION void position(Block& k, const Chunk& ch, int q) const {
-    const SphParams<D> visc = k.visc;  // locals: read from k, which holds the sums, they were reloaded each lane
+    // locals: read from k, which holds the sums, they were reloaded under a mask in the loop
+    const SphParams<D> visc = k.visc;
     const Real c_p = k.c_p, support2 = k.support2;
 #pragma omp simd simdlen(8)
     for (int l = 0; l < L; ++l) {
@@ -104,7 +105,8 @@ struct SoilLanes {
       }
       Real c[N];
       // j = -1: the law reads the neighbour only through the source
-      law.template lane<Lanes, true>(v_i, k.srho[l], k.sinv[l], k.ssig[0][l], k.ssig[1][l], k.ssig[2][l], visc, c_p, -1, rij, ch.r[q][l], ch.keep(q, l, support2), c, ch.F[q][l],
+      law.template lane<Lanes, true>(v_i, k.srho[l], k.sinv[l], k.ssig[0][l], k.ssig[1][l], k.ssig[2][l], visc, c_p,
+                                     -1, rij, ch.r[q][l], ch.keep(q, l, support2), c, ch.F[q][l],
                                      Lanes{ch.t[q][0], k.mk[q], k.rk[q], k.kd[q], l});
 #pragma GCC unroll 16
       for (int m = 0; m < N; ++m) k.acc[m][l] += c[m];  // (12 sums: GEOSPH_UNROLL's 8 would leave a loop)
