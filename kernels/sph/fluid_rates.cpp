@@ -1,6 +1,5 @@
 #include "sph/fluid_rates.hpp"
 
-#include <string>
 #include <type_traits>
 
 #include "sph/fluid_gather.hpp"
