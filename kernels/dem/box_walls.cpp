@@ -1,12 +1,15 @@
 #include "dem/box_walls.hpp"
 
+#include "core/ordered_sum.hpp"
 #include "dem/array_sum.hpp"
 #include "dem/normal_force.hpp"
 #include "dem/vec3.hpp"
 
 namespace geosph {
 
-namespace {
+// (named: CUDA's extended lambdas cannot sit in a function instantiated with an unnamed
+// namespace's type, as the ordered sums are)
+namespace wall_detail {
 
 template <int D>
 struct WallLoads : ArraySum {
@@ -29,7 +32,7 @@ struct WallLoads : ArraySum {
     }
   }
 };
-}  // namespace
+}  // namespace wall_detail
 
 void move_walls(const DemParams& p, double dt_d) {
   if (p.n_walls == 0) return;
@@ -42,10 +45,11 @@ void move_walls(const DemParams& p, double dt_d) {
 }
 
 template <int D>
-void control_walls(const Grains<D>& G, const DemParams& p, double t_d, double dt_d) {
+void control_walls(const Grains<D>& G, DemParams& p, double t_d, double dt_d) {
   if (!p.has_box || p.n_walls == 0) return;
-  Kokkos::parallel_reduce("geosph::dem::wall_loads", Kokkos::RangePolicy<>(0, G.n),
-                          WallLoads<D>(G, p), p.wall_load);
+  // in a fixed order: the loads set the walls' speeds, so the state follows their last bits
+  ordered_array_sum("geosph::dem::wall_loads", G.n, wall_detail::WallLoads<D>(G, p), p.wall_load,
+                    p.wall_load_blocks);
   const auto walls = p.walls;
   const auto box = p.box;
   const auto load = p.wall_load;
@@ -87,7 +91,7 @@ void control_walls(const Grains<D>& G, const DemParams& p, double t_d, double dt
       });
 }
 
-template void control_walls<2>(const Grains<2>&, const DemParams&, double, double);
-template void control_walls<3>(const Grains<3>&, const DemParams&, double, double);
+template void control_walls<2>(const Grains<2>&, DemParams&, double, double);
+template void control_walls<3>(const Grains<3>&, DemParams&, double, double);
 
 }  // namespace geosph

@@ -12,6 +12,6 @@ void move_walls(const DemParams& p, double dt);
 // p.wall_load, 3 per wall), then the box walls' velocities for the next step at time t: a servo
 // wall follows the grains it touches and removes `gain` of its force error a step.
 template <int D>
-void control_walls(const Grains<D>& G, const DemParams& p, double t, double dt);
+void control_walls(const Grains<D>& G, DemParams& p, double t, double dt);
 
 }  // namespace geosph

@@ -23,6 +23,7 @@ struct DemParams {
   int has_box = 0;             // box[0] controls some of the walls
   Kokkos::View<BoxControl*> box;
   Kokkos::View<double*> wall_load;  // per wall: elastic normal force, contact stiffness, stiffness x grain speed
+  Kokkos::View<double*> wall_load_blocks;  // the wall loads' block sums (core/ordered_sum.hpp), kept
 
   KOKKOS_INLINE_FUNCTION static Vec3 wall_point(const WallPlane& w) { return vec3(w.p[0], w.p[1], w.p[2]); }
 

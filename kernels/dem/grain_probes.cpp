@@ -1,5 +1,7 @@
 // Totals over the grains for probes: energies, contact counts (from the current overlaps) and
-// the forces of the unbalanced-force ratio. One reduction of an array of sums.
+// the forces of the unbalanced-force ratio. One array of sums, in a fixed order (the probes of a
+// run are the same bits on any thread count).
+#include "core/ordered_sum.hpp"
 #include "dem/array_sum.hpp"
 #include "dem/dem_kernels.hpp"
 #include "dem/normal_force.hpp"
@@ -7,7 +9,9 @@
 
 namespace geosph {
 
-namespace {
+// (named: CUDA's extended lambdas cannot sit in a function instantiated with an unnamed
+// namespace's type, as the ordered sums are)
+namespace grain_probe_detail {
 constexpr int n_totals = 8;
 
 template <int D>
@@ -108,14 +112,23 @@ struct TensorsFunctor : ArraySum {
   }
 };
 
-}  // namespace
+// The functor's sums over every grain, in a fixed order, on the host (probes: off the hot path).
+template <class Functor>
+void grain_sums(const char* name, int n, const Functor& f, double* s) {
+  Kokkos::View<double*> out("geosph::dem::probe_sums", f.value_count), blocks;
+  ordered_array_sum(name, n, f, out, blocks);
+  const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), out);
+  for (unsigned k = 0; k < f.value_count; ++k) s[k] = h(k);
+}
+
+}  // namespace grain_probe_detail
 
 template <int D>
 GrainTensors grain_tensors(const Grains<D>& G, const DemParams& p) {
-  double s[n_tensors] = {0};
+  double s[grain_probe_detail::n_tensors] = {0};
   if (G.n > 0)
-    Kokkos::parallel_reduce("geosph::dem::grain_tensors", Kokkos::RangePolicy<>(0, G.n),
-                            TensorsFunctor<D>(G, p), s);
+    grain_probe_detail::grain_sums("geosph::dem::grain_tensors", G.n,
+                                   grain_probe_detail::TensorsFunctor<D>(G, p), s);
   GrainTensors t;
   for (int k = 0; k < 6; ++k) {
     t.love_weber[k] = s[k];
@@ -131,10 +144,10 @@ template GrainTensors grain_tensors<3>(const Grains<3>&, const DemParams&);
 
 template <int D>
 GrainTotals grain_totals(const Grains<D>& G, const DemParams& p) {
-  double s[n_totals] = {0, 0, 0, 0, 0, 0, 0, 0};
+  double s[grain_probe_detail::n_totals] = {0, 0, 0, 0, 0, 0, 0, 0};
   if (G.n > 0)
-    Kokkos::parallel_reduce("geosph::dem::grain_totals", Kokkos::RangePolicy<>(0, G.n),
-                            TotalsFunctor<D>(G, p), s);
+    grain_probe_detail::grain_sums("geosph::dem::grain_totals", G.n,
+                                   grain_probe_detail::TotalsFunctor<D>(G, p), s);
   GrainTotals t;
   t.kinetic = s[0];
   t.rotational = s[1];

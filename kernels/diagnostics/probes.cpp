@@ -1,5 +1,6 @@
 #include "diagnostics/probes.hpp"
 
+#include "core/ordered_sum.hpp"
 #include "diagnostics/thickness_front.hpp"
 
 #include <algorithm>
@@ -7,33 +8,6 @@
 #include <limits>
 
 namespace geosph {
-// (a named namespace: CUDA does not allow extended lambdas in functions of an unnamed one)
-namespace probe_detail {
-
-// Sum of term(i) over [begin, end) in an order that does not depend on the thread count (a
-// parallel_reduce's does: its last bits changed the 1- vs 2-thread probes in single precision):
-// fixed blocks of particles, each summed in index order in double, then the block sums in order
-// on the host. Probes run on their schedule, not every step, so the small copy is off the hot path.
-template <class Term>
-double ordered_sum(const char* name, int begin, int end, const Term& term) {
-  constexpr int block = 256;
-  const int blocks = (end - begin + block - 1) / block;
-  if (blocks <= 0) return 0;
-  Kokkos::View<double*> part("geosph::diagnostics::block_sums", blocks);
-  Kokkos::parallel_for(
-      name, Kokkos::RangePolicy<>(0, blocks), KOKKOS_LAMBDA(int b) {
-        const int lo = begin + b * block, hi = lo + block < end ? lo + block : end;
-        double s = 0;
-        for (int i = lo; i < hi; ++i) s += double(term(i));
-        part(b) = s;
-      });
-  const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), part);
-  double s = 0;
-  for (int b = 0; b < blocks; ++b) s += h(b);
-  return s;
-}
-
-}  // namespace probe_detail
 
 // Shepard mean at x of value(j) over the neighbours of one kind: sum value W V / sum W V (0 where
 // there are none). The pressure and the stress probes differ only in kind and value.
@@ -110,7 +84,7 @@ Real kinetic_energy_bulk(const Particles<D>& P, const CellGrid<D>& grid, const S
                          Real min_fill) {
   const Particles<D> Pc = P;
   const CellGrid<D> g = grid;
-  return Real(probe_detail::ordered_sum(
+  return Real(ordered_sum(
       "geosph::diagnostics::kinetic_energy_bulk", P.soil_begin(), P.soil_end(), KOKKOS_LAMBDA(int i) {
         const Vec<D> xi = load<D>(Pc.x, i);
         if (detail::soil_fill(Pc, g, W, i, xi) < min_fill) return Real(0);
@@ -229,7 +203,7 @@ template <int D>
 Real kinetic_energy(const Particles<D>& P, int begin, int end) {
   auto v = P.v;
   auto m = P.m;
-  return Real(probe_detail::ordered_sum("geosph::diagnostics::kinetic_energy", begin, end, KOKKOS_LAMBDA(int i) {
+  return Real(ordered_sum("geosph::diagnostics::kinetic_energy", begin, end, KOKKOS_LAMBDA(int i) {
     Real v2 = 0;
     for (int d = 0; d < D; ++d) v2 += v(i, d) * v(i, d);
     return Real(0.5) * m(i) * v2;
@@ -240,7 +214,7 @@ template <int D>
 Real particle_volume(const Particles<D>& P, int begin, int end) {
   auto rho = P.rho;
   auto m = P.m;
-  return Real(probe_detail::ordered_sum("geosph::diagnostics::volume", begin, end,
+  return Real(ordered_sum("geosph::diagnostics::volume", begin, end,
                           KOKKOS_LAMBDA(int i) { return m(i) / rho(i); }));
 }
 
@@ -259,9 +233,9 @@ Real mean_displacement(const Particles<D>& P, const CellGrid<D>& grid, int mater
     for (int a = 0; a < D; ++a) in = in && Pc.X(i, a) >= blo[a] && Pc.X(i, a) <= bhi[a];
     return in;
   };
-  const double n = probe_detail::ordered_sum("geosph::diagnostics::displacement_count", P.soil_begin(), P.soil_end(),
+  const double n = ordered_sum("geosph::diagnostics::displacement_count", P.soil_begin(), P.soil_end(),
                                              KOKKOS_LAMBDA(int i) { return in_box(i) ? Real(1) : Real(0); });
-  const double s = probe_detail::ordered_sum(
+  const double s = ordered_sum(
       "geosph::diagnostics::displacement", P.soil_begin(), P.soil_end(), KOKKOS_LAMBDA(int i) {
         if (!in_box(i)) return Real(0);
         Vec<D> d;

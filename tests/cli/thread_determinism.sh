@@ -4,7 +4,8 @@
 # the wall particles around each wall: a pass that read the walls' density while writing it gave
 # 1 and 2 threads different results); so does the soil column collapse (stress, plastic strain,
 # friction walls and the failure report included), the coupled submerged column, and a settling
-# column of grains.
+# column of grains, the servo-walled compression of disks (the walls' loads feed their speed) and
+# landslide case 1 (soil and water, multi-rate).
 # Usage: thread_determinism.sh GEOSPH SOURCE_DIR WORK_DIR
 set -eu
 geosph=$1 src=$2 work=$3
@@ -44,5 +45,12 @@ same_on_1_and_2_threads coupled -- run cases/submerged_column_2d.toml --set dp=s
 # grains: a settling column (contacts, walls, the neighbour table rebuilt on the way)
 same_on_1_and_2_threads grains -- run cases/dem/dem_settle_3d.toml --set 'geometry.lattice.max=[0.0999, 0.0999, 0.1998]' \
   --set time.end=0.012 --set time.output_every=0.006 --quiet
+# servo walls: the grains' loads on the walls set their speeds every step (the walls reach the
+# grains at 0.05 s; an unordered sum of the loads made 1 and 2 threads differ by 0.2 s)
+same_on_1_and_2_threads servo -- run cases/dem/servo_compression_2d.toml --set time.end=0.2 \
+  --set time.output_every=0.1 --quiet
+# landslide case 1 at 8 mm: the soil block sliding into the flume, multi-rate soil sub-steps
+same_on_1_and_2_threads landslide -- run cases/landslide_wave_case1_2d.toml --set dp=0.008 --set time.end=0.06 \
+  --set time.output_every=0.03 --quiet
 echo "$n files bit-identical between 1 and 2 threads"
 echo "$n passed, 0 failed"
