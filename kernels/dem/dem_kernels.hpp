@@ -26,18 +26,21 @@ void grain_forces(const Grains<D>& G, const DemParams& p, double dt);
 // Neighbour table: every grain within r_i + r_j + skin, sorted by id, history carried over from
 // the previous table by partner id (old_* are scratch of the same shape). Returns the most
 // entries any grain needed; more than G.slots means the table overflowed (nothing is written then
-// beyond the slots, and the caller stops the run). Sets x_ref = x.
+// beyond the slots, and the caller stops the run). Sets x_ref = x. *unpaired: the first grain
+// of a one-sided pair (link_partner_slots), -1 if none.
 struct GrainTableScratch {
   Kokkos::View<int**> nbr_id;
   Kokkos::View<Real**> hist_t, hist_r;
   Kokkos::View<int*> nn;
 };
 template <int D>
-int build_grain_table(Grains<D>& G, CellGrid<D>& grid, GrainTableScratch& old, Real skin);
+int build_grain_table(Grains<D>& G, CellGrid<D>& grid, GrainTableScratch& old, Real skin,
+                      int* unpaired);
 // first_upper, pair_start and pair_of (the pair-buffer entry of every slot) after a build or a
-// restore; grows the pair buffers when the table holds more pairs than they do.
+// restore; grows the pair buffers when the table holds more pairs than they do. Returns the first
+// grain with a partner whose row does not hold it back (a one-sided pair), -1 if none.
 template <int D>
-void link_partner_slots(Grains<D>& G);
+int link_partner_slots(Grains<D>& G);
 
 // Index of the first grain whose state is bad (not finite or out of the domain), -1 if none.
 template <int D>

@@ -134,9 +134,23 @@ void grain_forces(const Grains<D>& G, const DemParams& p, double dt) {
   Kokkos::parallel_for("geosph::dem::grain_sums", Kokkos::RangePolicy<>(0, G.n), GrainSums<D>{G, p, Real(dt)});
 }
 
+// The slot of partner id `id` in grain j's row between slots [begin, end) (ids ascending), -1 if
+// it is not there.
 template <int D>
-void link_partner_slots(Grains<D>& G) {
-  if (G.n == 0) return;
+KOKKOS_INLINE_FUNCTION int find_partner(const Grains<D>& G, int j, int begin, int end, int id) {
+  int lo = begin, hi = end - 1;
+  while (lo <= hi) {
+    const int mid = (lo + hi) / 2, q = G.nbr_id(j, mid);
+    if (q == id) return mid;
+    if (q < id) lo = mid + 1;
+    else hi = mid - 1;
+  }
+  return -1;
+}
+
+template <int D>
+int link_partner_slots(Grains<D>& G) {
+  if (G.n == 0) return -1;
   const Grains<D> Gc = G;
   Kokkos::parallel_for(
       "geosph::dem::first_upper", Kokkos::RangePolicy<>(0, G.n), KOKKOS_LAMBDA(int i) {
@@ -162,27 +176,32 @@ void link_partner_slots(Grains<D>& G) {
     G.pair_ta = Kokkos::View<Real* [Grains<D>::W]>("geosph::dem::pair_ta", cap);
     G.pair_tb = Kokkos::View<Real* [Grains<D>::W]>("geosph::dem::pair_tb", cap);
   }
-  Kokkos::parallel_for(
-      "geosph::dem::link_partner_slots", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int i) {
+  int unpaired = n;
+  Kokkos::parallel_reduce(
+      "geosph::dem::link_partner_slots", Kokkos::RangePolicy<>(0, n),
+      KOKKOS_LAMBDA(int i, int& first) {
         const int idi = Gc.id(i), up = Gc.first_upper(i);
-        for (int s = up; s < Gc.nn(i); ++s) Gc.pair_of(i, s) = start(i) + (s - up);
+        for (int s = up; s < Gc.nn(i); ++s) {
+          Gc.pair_of(i, s) = start(i) + (s - up);
+          // and j's row must list i among its lower partners, or j never feels the pair
+          const int j = Gc.nbr(i, s);
+          if (find_partner(Gc, j, 0, Gc.first_upper(j), idi) < 0 && i < first) first = i;
+        }
         for (int s = 0; s < up; ++s) {
           const int j = Gc.nbr(i, s);
-          int lo = Gc.first_upper(j), hi = Gc.nn(j) - 1, found = -1;  // i is among j's upper partners
-          while (lo <= hi) {
-            const int mid = (lo + hi) / 2, q = Gc.nbr_id(j, mid);
-            if (q == idi) { found = mid; break; }
-            if (q < idi) lo = mid + 1;
-            else hi = mid - 1;
-          }
-          Gc.pair_of(i, s) = start(j) + (found - Gc.first_upper(j));
+          const int found = find_partner(Gc, j, Gc.first_upper(j), Gc.nn(j), idi);  // j's upper partners
+          // a one-sided pair (j's row lacks i) would read another pair's force: flag it
+          if (found < 0 && i < first) first = i;
+          Gc.pair_of(i, s) = found < 0 ? start(j) : start(j) + (found - Gc.first_upper(j));
         }
-      });
+      },
+      Kokkos::Min<int>(unpaired));
+  return unpaired < n ? unpaired : -1;
 }
 
 template void grain_forces<2>(const Grains<2>&, const DemParams&, double);
 template void grain_forces<3>(const Grains<3>&, const DemParams&, double);
-template void link_partner_slots<2>(Grains<2>&);
-template void link_partner_slots<3>(Grains<3>&);
+template int link_partner_slots<2>(Grains<2>&);
+template int link_partner_slots<3>(Grains<3>&);
 
 }  // namespace geosph

@@ -10,7 +10,9 @@
 namespace geosph {
 
 template <int D>
-int build_grain_table(Grains<D>& G, CellGrid<D>& grid, GrainTableScratch& old, Real skin) {
+int build_grain_table(Grains<D>& G, CellGrid<D>& grid, GrainTableScratch& old, Real skin,
+                      int* unpaired) {
+  *unpaired = -1;
   if (G.n == 0) return 0;
   const int cap = G.capacity();
   if (int(old.nn.extent(0)) != cap || int(old.nbr_id.extent(1)) != G.slots) {
@@ -67,11 +69,11 @@ int build_grain_table(Grains<D>& G, CellGrid<D>& grid, GrainTableScratch& old, R
         if (count > worst) worst = count;
       },
       Kokkos::Max<int>(most));
-  if (most <= slots) link_partner_slots(G);
+  if (most <= slots) *unpaired = link_partner_slots(G);
   return most;
 }
 
-template int build_grain_table<2>(Grains<2>&, CellGrid<2>&, GrainTableScratch&, Real);
-template int build_grain_table<3>(Grains<3>&, CellGrid<3>&, GrainTableScratch&, Real);
+template int build_grain_table<2>(Grains<2>&, CellGrid<2>&, GrainTableScratch&, Real, int*);
+template int build_grain_table<3>(Grains<3>&, CellGrid<3>&, GrainTableScratch&, Real, int*);
 
 }  // namespace geosph

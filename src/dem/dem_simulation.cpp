@@ -151,8 +151,10 @@ void DemSimulation<D>::use_laws(bool preparation) {
 
 template <int D>
 void DemSimulation<D>::rebuild_table() {
-  const int most = build_grain_table(G_, grid_, old_, Real(skin_));
+  int unpaired = -1;
+  const int most = build_grain_table(G_, grid_, old_, Real(skin_), &unpaired);
   ++builds_;
+  if (unpaired >= 0) fail_on_unpaired(unpaired);
   if (most > G_.slots) {
     std::ostringstream m;
     m << "t = " << time_ << " s (step " << step_ << "): a grain has " << most
@@ -160,6 +162,16 @@ void DemSimulation<D>::rebuild_table() {
       << G_.slots << " per grain: raise [dem] contact_slots (or lower [dem] skin)";
     throw RunError(m.str());
   }
+}
+
+template <int D>
+void DemSimulation<D>::fail_on_unpaired(int i) const {
+  auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(G_.id, i));
+  std::ostringstream m;
+  m << "t = " << time_ << " s (step " << step_ << "): grain " << id()
+    << " lists a partner whose contact row does not list it back (a one-sided pair; "
+    << "a restart's contact table or the neighbour table is inconsistent)";
+  throw RunError(m.str());
 }
 
 template <int D>
@@ -339,7 +351,8 @@ void DemSimulation<D>::restore(const SnapshotData& s) {
       nbr(i, k) = it->second;
     }
   Kokkos::deep_copy(G_.nbr, nbr);
-  link_partner_slots(G_);
+  const int unpaired = link_partner_slots(G_);
+  if (unpaired >= 0) fail_on_unpaired(unpaired);
   time_ = s.time;
   step_ = s.step;
   if (prm_.has_box) {  // the wall loads the servo reads were of the state the snapshot holds

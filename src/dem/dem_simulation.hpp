@@ -44,6 +44,7 @@ class DemSimulation {
 
  private:
   void fail_on_bad_grain();
+  [[noreturn]] void fail_on_unpaired(int grain) const;  // RunError naming it
   void use_laws(bool preparation);  // uploads the preparation or the final contact-law table
   double box_length(int axis) const;
   std::vector<double> wall_loads() const;  // elastic normal force on each wall (last control)

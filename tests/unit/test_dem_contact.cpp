@@ -353,5 +353,33 @@ TEST(DemConservation, ForcesAndMomentsSumToZero) {
   }
 }
 
+
+// A table whose pair is one-sided (grain b's row lost grain a) must be reported, not linked to
+// another pair's force slot: link_partner_slots names the grain that still lists the other.
+TEST(DemTable, OneSidedPairIsReported) {
+  const std::string text =
+      std::string("dimension = 3\ndp = 0.00995\ngravity = [0.0, 0.0, 0.0]\n[time]\nend = 1.0\n") +
+      "[domain]\nmin = [-0.1, -0.1, -0.1]\nmax = [0.2, 0.2, 0.2]\n" + material("g", 2500, 1e7, 0.3) +
+      "[geometry.pack]\nkind = \"grains\"\ntype = \"box\"\nmaterial = \"g\"\ndiameter = 0.01\n"
+      "min = [0.0, 0.0, 0.0]\nmax = [0.0397, 0.0397, 0.0397]\n"
+      "[contacts.g]\nrestitution = 0.5\nfriction = 0.3\n";
+  DemSimulation<3> sim(dem_case_from_text("one_sided", text));
+  sim.initialise();
+  Grains<3>& G = sim.grains();
+  ASSERT_EQ(link_partner_slots(G), -1) << "a fresh table is symmetric";
+  // drop the last partner of the grain with the most partners, wherever it sits in the row
+  auto nn = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G.nn);
+  auto nbr = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G.nbr);
+  int b = 0;
+  for (int i = 1; i < G.n; ++i)
+    if (nn(i) > nn(b)) b = i;
+  ASSERT_GT(nn(b), 1);
+  const int a = nbr(b, nn(b) - 1);  // a still lists b
+  nn(b) -= 1;
+  Kokkos::deep_copy(G.nn, nn);
+  const int first = link_partner_slots(G);
+  EXPECT_EQ(first, a) << "the one-sided pair (" << a << ", " << b << ") is not named by " << a;
+}
+
 }  // namespace
 }  // namespace geosph
