@@ -178,6 +178,11 @@ void read_dem(Section& root, Case& c) {
           if (!found) s.fail("between", "'" + b + "' is not a grain material");
         }
       }
+      // A disk is a 1 m thick cylinder, not a sphere: Hertz's sphere law is the wrong one there,
+      // so a 2D case states its choice.
+      if (c.dimension == 2 && !s.has("normal"))
+        s.fail("normal", "is required in 2D: \"linear\" (with kn) is the disk law; \"hertz\" "
+                         "applies the sphere law to 1 m thick disks");
       const std::string normal = s.text("normal", "hertz");
       if (normal == "hertz") k.normal = GrainNormal::Hertz;
       else if (normal == "linear") k.normal = GrainNormal::Linear;

@@ -102,6 +102,10 @@ expect_failure grain_unknown_rolling "contacts.default.rolling.*must be \"none\"
   check $dem --set contacts.default.rolling=viscous
 expect_failure grain_restitution "contacts.default.restitution.*must lie in \(0, 1\]" check $dem --set contacts.default.restitution=0
 expect_failure grain_negative_diameter "geometry.lattice.diameter.*diameters must be > 0" check $dem --set geometry.lattice.diameter=-0.01
+servo=cases/dem/servo_compression_2d.toml
+sed '/^normal = "linear"/d; /^kn = /d' $servo > "$work/disks_no_law.toml"
+expect_failure grain_2d_needs_normal "contacts.grains.normal.*required in 2D: \"linear\" \(with kn\) is the disk law" \
+  check "$work/disks_no_law.toml"
 expect_failure grain_with_water "grains together with SPH water, soil or wall particles are not supported yet" \
   check $dem --set materials.water.model=tait
 expect_failure grain_no_contacts "\[contacts\].*no law between glass and glass" check $dem --set 'contacts.default.between=["glass", "glass"]' \

@@ -45,7 +45,7 @@ DemSimulation<D> on_plane(const std::string& tag, double v0, double w0, const st
   }
   s << "[materials.g]\nmodel = \"grain\"\ndensity = " << rho << "\nE = " << E << "\nnu = " << nu << "\n"
     << "[materials.rigid]\nmodel = \"grain\"\nrigid = true\n[time]\nend = 10.0\n[dem]\ndt_factor = 0.1\n"
-    << "[contacts.all]\n" << contact;
+    << "[contacts.all]\n" << (D == 2 ? "normal = \"hertz\"\n" : "") << contact;  // the closed forms' law
   DemSimulation<D> sim(dem_case_from_text(tag, s.str()));
   sim.initialise();
   return sim;
