@@ -17,4 +17,11 @@ inline double relative_gap(const std::vector<double>& x, const std::vector<doubl
   return scale > 0 ? gap / scale : gap;
 }
 
+// Values that differ from ref (a NaN always does; relative_gap passes over NaN).
+inline std::size_t mismatches(const std::vector<double>& x, const std::vector<double>& ref) {
+  std::size_t n = x.size() == ref.size() ? 0 : std::max(x.size(), ref.size());
+  for (std::size_t k = 0; k < std::min(x.size(), ref.size()); ++k) n += !(x[k] == ref[k]);
+  return n;
+}
+
 }  // namespace geosph

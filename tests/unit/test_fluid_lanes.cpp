@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "case/case.hpp"
 #include "neighbour/row_collect_simd.hpp"
@@ -24,10 +25,8 @@ struct Rates {
 };
 
 template <int D>
-Rates rates(Simulation<D>& sim, bool lanes) {
+Rates rates(Simulation<D>& sim, FluidScratch& scratch) {
   auto& P = sim.particle_views();
-  FluidScratch scratch;
-  scratch.lanes = lanes;
   compute_fluid_rates(P, sim.grid(), sim.fluid_table(), sim.wall_table(), sim.sph_params(), scratch);
   auto drho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.drho);
   auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.a);
@@ -42,6 +41,13 @@ Rates rates(Simulation<D>& sim, bool lanes) {
       for (int c = 0; c < D; ++c) r.grad_p.push_back(g(i, c));
   }
   return r;
+}
+
+template <int D>
+Rates rates(Simulation<D>& sim, bool lanes) {
+  FluidScratch scratch;
+  scratch.lanes = lanes;
+  return rates(sim, scratch);
 }
 
 // tail: the case's water should end in a partial block (the scalar tail).
@@ -139,6 +145,33 @@ TEST(FluidLanes, MatchTheRowGatherWithSoilInTheWater3D) {
   sim.advance(sim.next_dt());
   ASSERT_TRUE(sim.particle_views().coupling_fields);
   expect_lanes_match_scalar(sim);
+}
+
+// The lanes load whole blocks of records (the spare ones past the particles included) and select
+// the law's terms by mask: a NaN in a record no lane reads must not reach the rates (a multiply by
+// the mask instead of a select would spread it). Water in soil (the porous law) and a 3D slab.
+template <int D>
+void expect_nan_records_ignored(Simulation<D>& sim) {
+  if (!GEOSPH_ROW_COLLECT_SIMD || !std::is_same<Real, double>::value)
+    GTEST_SKIP() << "the lanes need AVX-512 and double precision";
+  FluidScratch scratch;
+  const Rates clean = rates(sim, scratch);  // records zeroed when allocated
+  ASSERT_GT(scratch.records.extent(0), 0u);
+  Kokkos::deep_copy(scratch.records, std::numeric_limits<Real>::quiet_NaN());
+  const Rates poisoned = rates(sim, scratch);
+  EXPECT_EQ(mismatches(poisoned.drho, clean.drho), 0u) << "drho";
+  EXPECT_EQ(mismatches(poisoned.a, clean.a), 0u) << "a";
+  if (sim.particle_views().coupling_fields) EXPECT_EQ(mismatches(poisoned.grad_p, clean.grad_p), 0u) << "grad_p";
+}
+
+TEST(FluidLanes, NaNInSpareRecordsLeavesTheRates) {
+  Simulation<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml", {"dp=0.008"}));
+  sim.initialise();
+  sim.advance(sim.next_dt());
+  expect_nan_records_ignored(sim);
+  Simulation<3> slab(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/dam_break_3d.toml", {"dp=a/16"}));
+  slab.initialise();
+  expect_nan_records_ignored(slab);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -23,10 +24,8 @@ struct Rates {
   std::vector<double> drho, a, dsigma, deps_p;
 };
 
-Rates rates(Simulation<2>& sim, bool lanes) {
+Rates rates(Simulation<2>& sim, SoilScratch& scratch) {
   auto& P = sim.particle_views();
-  SoilScratch scratch;
-  scratch.lanes = lanes;
   compute_soil_rates(P, sim.grid(), sim.soil_table(), sim.wall_table(), sim.sph_params(), scratch);
   auto drho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.drho);
   auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.a);
@@ -40,6 +39,12 @@ Rates rates(Simulation<2>& sim, bool lanes) {
     r.deps_p.push_back(dp(i));
   }
   return r;
+}
+
+Rates rates(Simulation<2>& sim, bool lanes) {
+  SoilScratch scratch;
+  scratch.lanes = lanes;
+  return rates(sim, scratch);
 }
 
 void expect_lanes_match_rows(Simulation<2>& sim) {
@@ -78,6 +83,26 @@ TEST(SoilLanes, MatchTheRowGatherWithWaterInTheRows) {
   sim.advance(sim.next_dt());
   ASSERT_TRUE(sim.particle_views().coupling_fields);
   expect_lanes_match_rows(sim);
+}
+
+// The lanes load whole blocks of records, masked-out ones (the water in soil rows) and the spare
+// ones past the particles included, and select the law's terms by mask. A NaN there must not
+// reach the rates: a multiply by the mask instead of a select would spread it (0 x NaN = NaN).
+TEST(SoilLanes, NaNInMaskedOutAndSpareRecordsLeavesTheRates) {
+  if (!GEOSPH_ROW_COLLECT_SIMD || !std::is_same<Real, double>::value)
+    GTEST_SKIP() << "the lanes need AVX-512 and double precision";
+  Simulation<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml", {"dp=0.008"}));
+  sim.initialise();
+  sim.advance(sim.next_dt());
+  SoilScratch scratch;
+  const Rates clean = rates(sim, scratch);  // records zeroed when allocated
+  ASSERT_GT(scratch.records.extent(0), 0u);
+  Kokkos::deep_copy(scratch.records, std::numeric_limits<Real>::quiet_NaN());
+  const Rates poisoned = rates(sim, scratch);
+  EXPECT_EQ(mismatches(poisoned.drho, clean.drho), 0u) << "drho";
+  EXPECT_EQ(mismatches(poisoned.a, clean.a), 0u) << "a";
+  EXPECT_EQ(mismatches(poisoned.dsigma, clean.dsigma), 0u) << "dsigma";
+  EXPECT_EQ(mismatches(poisoned.deps_p, clean.deps_p), 0u) << "deps_p";
 }
 
 }  // namespace
