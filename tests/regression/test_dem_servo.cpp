@@ -1,7 +1,9 @@
 // Servo walls and the Love-Weber stress (issue 14 test 6): a random disk packing compressed
 // isotropically by servo walls, without gravity, to 100 kPa. In equilibrium the walls hold their
 // target and the Love-Weber stress of the packing (sum of branch x contact force over the box
-// volume, compression negative) equals the wall stress within 2 %.
+// volume, compression negative) equals the wall stress: in static equilibrium the mean stress of
+// a body is its boundary tractions' (Love 1927), so the gap is the unbalanced force's order
+// (1e-6 here); gated at 1e-4, as is the servo's hold on its target.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,10 +34,10 @@ TEST(DemServo, LoveWeberStressEqualsWallStress) {
   std::printf("walls %.1f / %.1f Pa, Love-Weber %.1f / %.1f Pa, unbalanced force ratio %.2e, porosity %.4f\n", sxx,
               syy, lxx, lyy, probe(r, "unbalanced", last), probe(r, "porosity", last));
   EXPECT_LT(probe(r, "unbalanced", last), 1e-3) << "the packing must be in equilibrium";
-  EXPECT_NEAR(sxx / 1e5, 1, 0.02) << "the x walls hold their target";
-  EXPECT_NEAR(syy / 1e5, 1, 0.02) << "the y walls hold their target";
-  EXPECT_NEAR(-lxx / sxx, 1, 0.02) << "Love-Weber xx against the wall stress";
-  EXPECT_NEAR(-lyy / syy, 1, 0.02) << "Love-Weber yy against the wall stress";
+  EXPECT_NEAR(sxx / 1e5, 1, 1e-4) << "the x walls hold their target";
+  EXPECT_NEAR(syy / 1e5, 1, 1e-4) << "the y walls hold their target";
+  EXPECT_NEAR(-lxx / sxx, 1, 1e-4) << "Love-Weber xx against the wall stress";
+  EXPECT_NEAR(-lyy / syy, 1, 1e-4) << "Love-Weber yy against the wall stress";
   EXPECT_LT(probe(r, "porosity", last), probe(r, "porosity", 0) - 0.2) << "the servo must have compacted the packing";
 }
 

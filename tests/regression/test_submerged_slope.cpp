@@ -12,11 +12,21 @@
 //   moves at phi* + 2 deg: it slides more than 2 mm (10 mm/s, 10 % of T).
 // Measured: 0.40 and 2.26 mm (docs/validation/saturated_soil.md). dp = 4 mm (T = 5 dp), to 0.8 s:
 // about 1 min for both angles.
+// The same slope dry (the water, its material and the coupling taken out; the beads at their dry
+// bulk density 1500 kg/m^3) at the same two angles and the same speeds (holds under 2.5 mm/s,
+// moves over 10 mm/s): without seepage an infinite slope fails at the same angle dry and
+// submerged, so the pair checks that buoyancy lowers the driving and the resisting weight alike,
+// not only the friction angle. Dry, with no drag to slow it, the ends' slump reaches the middle
+// third later and faster and stops by 0.65 s at phi* - 2 (4.5 mm in all), so its speeds are read
+// over the run's last 0.1 s (0.7-0.8 s).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -58,11 +68,39 @@ struct SlopeRun {
   std::vector<double> t, u;  // per snapshot
 };
 
-SlopeRun run_slope(double angle_deg, const std::string& tag) {
+// The shipped case without its water: [geometry.water], [materials.water] and [coupling] left out,
+// the beads' grain density, porosity and diameter replaced by their dry bulk density.
+std::string dry_slope_case() {
+  std::ifstream in(std::string(GEOSPH_SOURCE_DIR) + "/cases/submerged_slope_2d.toml");
+  std::ostringstream out;
+  std::string line;
+  bool skip = false;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] == '[') {
+      skip = line == "[geometry.water]" || line == "[materials.water]" || line == "[coupling]";
+      if (!skip) out << line << "\n";
+      if (line == "[materials.beads]") out << "density = 1500.0\n";  // 2500 x (1 - 0.4)
+      continue;
+    }
+    if (skip || line.rfind("grain_density", 0) == 0 || line.rfind("porosity", 0) == 0 ||
+        line.rfind("grain_diameter", 0) == 0)
+      continue;
+    out << line << "\n";
+  }
+  const std::string dir = std::string(GEOSPH_TEST_OUTPUT);
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/dry_slope_2d.toml";
+  std::ofstream(path) << out.str();
+  return path;
+}
+
+SlopeRun run_slope(double angle_deg, const std::string& tag, bool dry = false) {
   char ang[32];
   std::snprintf(ang, sizeof ang, "geometry.Ang=%.4f", angle_deg);
-  const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/submerged_slope_2d.toml",
-                           {ang, "dp=0.004", "time.end=0.8", "time.output_every=0.05"});
+  const std::string file =
+      dry ? dry_slope_case() : std::string(GEOSPH_SOURCE_DIR) + "/cases/submerged_slope_2d.toml";
+  const Case c = load_case(file, {ang, "dp=0.004", "time.end=0.8", "time.output_every=0.05"});
+  EXPECT_EQ(c.coupling.active, !dry);
   RunOptions opt;
   opt.out_dir = std::string(GEOSPH_TEST_OUTPUT) + "/submerged_slope_" + tag;
   opt.quiet = true;
@@ -102,6 +140,21 @@ TEST(SubmergedSlope, HoldsBelowAndMovesAboveTheDruckerPragerAngle) {
               1e3 * above.u.back());
   EXPECT_LT(creep, 0.5e-3) << "the slope below phi* must hold";
   EXPECT_GT(slide, 2e-3) << "the slope above phi* must move";
+}
+
+TEST(SubmergedSlope, DrySlopeHoldsAndMovesAtTheSameAngles) {
+  const double t = std::tan(25.7 * pi / 180);
+  const double phi_star = std::atan(3 * t / std::sqrt(9 + 12 * t * t)) * 180 / pi;
+  const SlopeRun below = run_slope(phi_star - 2, "dry_below", true);
+  const SlopeRun above = run_slope(phi_star + 2, "dry_above", true);
+  ASSERT_GE(below.t.size(), 16u);
+  ASSERT_GE(above.t.size(), 16u);
+  const double creep = moved(below, 0.7, 0.8), slide = moved(above, 0.7, 0.8);
+  std::printf("dry slope: at phi* - 2 the middle third moves %.3f mm over 0.7-0.8 s (%.3f over 0.6-0.8), %.3f mm "
+              "in all; at phi* + 2 %.3f mm over 0.7-0.8 s, %.3f mm in all\n",
+              1e3 * creep, 1e3 * moved(below, 0.6, 0.8), 1e3 * below.u.back(), 1e3 * slide, 1e3 * above.u.back());
+  EXPECT_LT(creep, 0.25e-3) << "the dry slope below phi* must hold (under 2.5 mm/s)";
+  EXPECT_GT(slide, 1e-3) << "the dry slope above phi* must move (over 10 mm/s)";
 }
 
 }  // namespace

@@ -4,8 +4,12 @@
 //   B = du / dsigma_v = du / (du - dsigma'_v) = 1 / (1 + n M / K_w)          within 5 %
 // with M = E (1 - nu) / ((1 + nu)(1 - 2 nu)) and K_w = rho_w c0^2 (Skempton 1954, oedometer),
 // B = 0.5 for the case's stiffnesses. Averages over the sample's central half (both axes), from
-// the snapshots at t = 0.04 and 0.08 s. Also printed: du and dsigma'_v against K_w eps / n and
-// M eps, eps from the lid's travel.
+// the snapshots at t = 0.04 and 0.08 s. Each phase against its own stiffness too, B alone holding
+// if both were off by one factor: the skeleton dsigma'_v = -M eps (eps the volumetric strain from
+// the lid's travel), and the pore water, whose density rises as n / (n - e) with e = v (t - 5 ms) / W
+// the strain since the lid started, through its Tait law p = (rho_w c0^2 / gamma)((rho / rho_w)^gamma
+// - 1): du = p(e2) - p(e1). Its tangent modulus stiffens 3 to 7 % over the window (gamma = 7), so
+// the linear K_w eps / n falls 5.5 % short; printed beside it. Both phases within 2 %.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -59,11 +63,20 @@ TEST(Undrained, SkemptonBOfTheStiffnessesInUse) {
   const double du = a2.p - a1.p, dsv = a2.syy - a1.syy;  // dsv < 0: compression
   const double B_run = du / (du - dsv);
   const double eps = v * (s2.time - s1.time) / (W - v * (s1.time - 0.005));  // lid at full speed after its ramp
-  std::printf("undrained oedometer: du = %.1f Pa (K_w eps / n = %.1f), dsigma'_v = %.1f Pa (-M eps = %.1f), "
-              "B = %.4f vs %.4f (%+.2f %%)\n",
-              du, Kw * eps / n, dsv, -M * eps, B_run, B, 100 * (B_run / B - 1));
+  const double gamma = 7;
+  auto tait = [&](double t) {
+    const double e = v * (t - 0.005) / W;
+    return rho_w * c0 * c0 / gamma * (std::pow(n / (n - e), gamma) - 1);
+  };
+  const double du_th = tait(s2.time) - tait(s1.time);
+  std::printf("undrained oedometer: du = %.1f Pa vs %.1f from the Tait law (%+.2f %%; linear K_w eps / n = %.1f), "
+              "dsigma'_v = %.1f Pa vs -M eps = %.1f (%+.2f %%), B = %.4f vs %.4f (%+.2f %%)\n",
+              du, du_th, 100 * (du / du_th - 1), Kw * eps / n, dsv, -M * eps, 100 * (dsv / (-M * eps) - 1), B_run, B,
+              100 * (B_run / B - 1));
   EXPECT_GT(du, 0) << "the pore pressure must rise under compression";
   EXPECT_NEAR(B_run, B, 0.05 * B);
+  EXPECT_NEAR(du / du_th, 1.0, 0.02) << "pore pressure against the pore water's Tait law";
+  EXPECT_NEAR(dsv / (-M * eps), 1.0, 0.02) << "effective vertical stress against -M eps";
 }
 
 }  // namespace
