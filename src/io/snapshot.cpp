@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <type_traits>
@@ -215,8 +216,63 @@ XdmfEntry xdmf_entry(const std::string& file, const SnapshotData& s) {
   return e;
 }
 
+namespace {
+
+// Rows of dataset `name` in the HDF5 file at `path`; -1 when either is missing.
+long long dataset_rows(const std::string& path, const char* name) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  if (::access(path.c_str(), R_OK) != 0) return -1;
+  hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) return -1;
+  long long rows = -1;
+  if (H5Lexists(file, name, H5P_DEFAULT) > 0) {
+    hid_t ds = H5Dopen2(file, name, H5P_DEFAULT);
+    hid_t space = H5Dget_space(ds);
+    if (H5Sget_simple_extent_ndims(space) == 1) rows = H5Sget_simple_extent_npoints(space);
+    H5Sclose(space);
+    H5Dclose(ds);
+  }
+  H5Fclose(file);
+  return rows;
+}
+
+// `path` holding dataset "vertex" = 0, 1, ..., n - 1, written atomically like a snapshot.
+void write_vertices(const std::string& path, std::size_t n) {
+  std::vector<int> vertex(n);
+  for (std::size_t i = 0; i < n; ++i) vertex[i] = int(i);
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file < 0) throw RunError(path + ": cannot create the XDMF vertex file");
+  try {
+    write_dataset(file, "vertex", vertex, 1, H5T_NATIVE_INT);
+  } catch (...) {
+    H5Fclose(file);
+    std::remove(tmp.c_str());
+    throw;
+  }
+  if (H5Fclose(file) < 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw RunError(path + ": cannot finish the XDMF vertex file");
+  }
+}
+
+}  // namespace
+
+// Each grid's topology is n one-node Polyvertex cells, 0 ... n - 1, read as the first n values
+// (a HyperSlab) of one vertex file per folder. The Xdmf3 readers (ParaView's Xdmf3ReaderS/T)
+// make no cells of a Polyvertex without connectivity, and points without cells are drawn as
+// nothing; only the legacy XDMFReader made one cell per point. One file of the largest count
+// rather than an index dataset in every snapshot: the snapshots stay as they are, and counts only
+// fall (particles leave, none enter), so it is written once a run, before the index names it.
 void write_xdmf(const std::string& path, const std::vector<XdmfEntry>& entries) {
   const char* prec = std::is_same<Real, float>::value ? "4" : "8";
+  std::size_t most = 0;
+  for (const auto& e : entries) most = std::max(most, e.particles);
+  const std::size_t slash = path.rfind('/');
+  const std::string folder = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  if (dataset_rows(folder + xdmf_vertex_file, "vertex") != (long long)most)
+    write_vertices(folder + xdmf_vertex_file, most);
   std::ostringstream x;
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
     << "<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
@@ -226,22 +282,30 @@ void write_xdmf(const std::string& path, const std::vector<XdmfEntry>& entries) 
       std::ostringstream s;
       s << "<DataItem Dimensions=\"" << n;
       if (d.cols > 1) s << " " << d.cols;
-      s << "\" NumberType=\"" << (d.integer ? "Int" : "Float") << "\" Precision=\"" << (d.integer ? "4" : prec)
-        << "\" Format=\"HDF\">" << e.file << ":/" << d.name << "</DataItem>";
+      s << "\" NumberType=\"" << (d.integer ? "Int" : "Float") << "\" Precision=\""
+        << (d.integer ? "4" : prec) << "\" Format=\"HDF\">" << e.file << ":/" << d.name
+        << "</DataItem>";
       return s.str();
     };
     x << "<Grid Name=\"t\" GridType=\"Uniform\">\n<Time Value=\"" << e.time << "\"/>\n"
-      << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n";
+      << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
+      << "\" NodesPerElement=\"1\">\n"
+      << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << n << "\">"  // start, stride, count
+      << "<DataItem Dimensions=\"3 1\" Format=\"XML\">0 1 " << n << "</DataItem>"
+      << "<DataItem Dimensions=\"" << most
+      << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << xdmf_vertex_file
+      << ":/vertex</DataItem></DataItem>\n</Topology>\n";
     for (const auto& d : e.datasets)
-      if (d.shown == FieldIo::Shown::Geometry) x << "<Geometry GeometryType=\"XYZ\">" << item(d) << "</Geometry>\n";
+      if (d.shown == FieldIo::Shown::Geometry)
+        x << "<Geometry GeometryType=\"XYZ\">" << item(d) << "</Geometry>\n";
     for (const auto& d : e.datasets) {
       const char* type = d.shown == FieldIo::Shown::Vector    ? "Vector"
                          : d.shown == FieldIo::Shown::Tensor6 ? "Tensor6"
                          : d.shown == FieldIo::Shown::Scalar  ? "Scalar"
                                                               : nullptr;
       if (!type) continue;
-      x << "<Attribute Name=\"" << d.name << "\" AttributeType=\"" << type << "\" Center=\"Node\">" << item(d)
-        << "</Attribute>\n";
+      x << "<Attribute Name=\"" << d.name << "\" AttributeType=\"" << type
+        << "\" Center=\"Node\">" << item(d) << "</Attribute>\n";
     }
     x << "</Grid>\n";
   }

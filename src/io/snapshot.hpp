@@ -1,5 +1,5 @@
 // Particle snapshots: HDF5 files `particles_NNNNNN.h5` with the full state needed to restart
-// bit-identically, and `particles.xdmf`, the index that ParaView opens.
+// bit-identically, and `particles.xdmf`, the index that ParaView opens (with `xdmf_vertices.h5`).
 // Vectors are stored as N x 3 (z = 0 in 2D) so ParaView reads them as vectors.
 #pragma once
 #include <string>
@@ -78,6 +78,10 @@ struct XdmfEntry {
 };
 // The entry of snapshot s written to `file`.
 XdmfEntry xdmf_entry(const std::string& file, const SnapshotData& s);
+// Writes the index at `path` (atomically) and, when missing or of another length, the vertex file
+// beside it that its topologies read (0 ... largest count - 1: every XDMF reader then makes one
+// cell per particle). Not particles_*.h5, which tools read as snapshots.
+constexpr const char* xdmf_vertex_file = "xdmf_vertices.h5";
 void write_xdmf(const std::string& path, const std::vector<XdmfEntry>& entries);
 
 }  // namespace geosph

@@ -120,8 +120,8 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
       const std::string name = e.path().filename().string();
       if ((name.rfind("particles_", 0) == 0 && name.size() > 3 &&
            name.substr(name.size() - 3) == ".h5") ||
-          name == "particles.xdmf" || name == "probes.csv" || name == "summary.json" ||
-          name == "profile.csv")
+          name == "particles.xdmf" || name == xdmf_vertex_file || name == "probes.csv" ||
+          name == "summary.json" || name == "profile.csv")
         fs::remove(e.path(), ec);
     }
     sim.initialise();
