@@ -53,3 +53,11 @@ endif()
 if(GEOSPH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# `cmake --install build/openmp --prefix DIR`: the binary and the drift tool in bin/, the
+# post-processing tools and the shipped cases (with their reference data) in share/geosph/.
+include(GNUInstallDirs)
+install(TARGETS geosph snapshot_drift RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY tools/ DESTINATION ${CMAKE_INSTALL_DATADIR}/geosph/tools
+        USE_SOURCE_PERMISSIONS PATTERN "__pycache__" EXCLUDE)
+install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/geosph/cases)

@@ -89,13 +89,29 @@ add_test(NAME cli_friction_floor_slides
 add_test(NAME cli_dem_biaxial
          COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/biaxial_check.py --geosph $<TARGET_FILE:geosph>
                  --out ${CMAKE_CURRENT_BINARY_DIR}/output/cli_dem_biaxial)
+# Run bare, the binary supplies OpenMP's thread placement (no Kokkos warning); a user's is kept.
+add_test(NAME cli_thread_placement
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/thread_placement.sh $<TARGET_FILE:geosph>)
+set_tests_properties(cli_thread_placement PROPERTIES LABELS "cli;quick")
+# cmake --install: binary, tools and cases under a prefix; the installed binary runs a case.
+add_test(NAME cli_install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/install.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/output/cli_install)
+set_tests_properties(cli_install PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" LABELS "cli;quick")
+# particles.xdmf opens in all three ParaView XDMF readers (legacy, Xdmf3ReaderS/T): every particle a
+# drawn point and every array at the first and last time, water, soil and grains, 2D and 3D (about
+# 30 s; needs pvpython and h5py: apt-get install paraview python3-paraview python3-h5py).
+add_test(NAME cli_paraview_readers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paraview_readers.sh $<TARGET_FILE:geosph>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output/cli_paraview_readers)
 # The set-up on a machine missing a package (fake dpkg-query and apt-get on PATH).
 add_test(NAME cli_bootstrap_missing_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bootstrap_missing_package.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR} ${Kokkos_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output/cli_bootstrap)
 set_tests_properties(cli_bad_input cli_thread_determinism cli_interrupt cli_sweep cli_friction_floor_holds
-                     cli_friction_floor_slides cli_bootstrap_missing_package cli_dem_biaxial PROPERTIES
-                     ENVIRONMENT "OMP_PROC_BIND=false" LABELS cli)
+                     cli_friction_floor_slides cli_bootstrap_missing_package cli_dem_biaxial
+                     cli_paraview_readers PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" LABELS cli)
+set_tests_properties(cli_paraview_readers PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
 # Quick tests (seconds each): what CI also runs in the float and debug presets.
 set_tests_properties(cli_bad_input cli_interrupt cli_bootstrap_missing_package PROPERTIES LABELS "cli;quick")
 set_tests_properties(unit_neighbour unit_fluid_lanes unit_soil_lanes unit_kernels unit_case unit_coupling unit_soil_kernels unit_dem_contact

@@ -5,6 +5,7 @@
 //   geosph --version
 // Exit status: 0 done, 1 bad input, 2 bad usage, 3 the run failed, 128+signal when interrupted.
 #include <Kokkos_Core.hpp>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -88,7 +89,23 @@ std::string out_dir(const Args& a, const std::string& suffix) {
 
 }  // namespace
 
+// The OpenMP runtime reads OMP_PROC_BIND and OMP_PLACES as it loads, before main: to supply the
+// thread placement that Kokkos asks for (spread threads, one a core) when the user set neither,
+// the binary sets them and executes itself again, once (both are set the second time). Only an
+// OpenMP build does; a user's own choice is never overridden.
+static void reexec_with_thread_placement(char** argv) {
+#if defined(KOKKOS_ENABLE_OPENMP)
+  if (std::getenv("OMP_PROC_BIND") || std::getenv("OMP_PLACES")) return;
+  setenv("OMP_PROC_BIND", "spread", 0);
+  setenv("OMP_PLACES", "threads", 0);
+  execv("/proc/self/exe", argv);  // returns only on failure: go on unbound (Kokkos warns)
+#else
+  (void)argv;
+#endif
+}
+
 int main(int argc, char** argv) {
+  reexec_with_thread_placement(argv);
   const Args args = parse(argc, argv);
   // Kokkos sees only its own --kokkos-* flags; the thread count goes through its environment
   // variable, which Kokkos 3.4 and 4.x both read.

@@ -20,13 +20,18 @@
 namespace geosph {
 namespace {
 
+// The first n rows of a View, row by row, read through the mirror's own indexing (a CUDA
+// build's Views are LayoutLeft: their data() is column after column).
 template <class V>
 std::vector<double> host_copy(const V& view, int n) {
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), view);
   std::vector<double> out;
-  const int cols = int(V::rank) == 1 ? 1 : int(h.extent(1));
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < cols; ++k) out.push_back(double(h.data()[std::size_t(i) * cols + k]));
+  if constexpr (int(V::rank) == 1) {
+    for (int i = 0; i < n; ++i) out.push_back(double(h(i)));
+  } else {
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < int(h.extent(1)); ++k) out.push_back(double(h(i, k)));
+  }
   return out;
 }
 
