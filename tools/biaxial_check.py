@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """ctest for the biaxial test (issue 14) on cases/dem/biaxial_2d.toml at 3,600 disks (0.5 x 1 m box
 before compaction; the case's own 900 disks fluctuate by 3 deg at the critical state): a dense
-specimen (compacted frictionless) and a loose one (compacted with friction 0.5) sheared at
+specimen (compacted frictionless) and a loose one (compacted with friction 1.0) sheared at
 sigma_3 = 100 kPa. Checks (the issue's acceptance): the dense one dilates and the loose one
 contracts; the dense one peaks higher; both end at the same critical-state friction angle within
 2 deg; the servo holds sigma_3 within 1 %; quasi-static: inertial number (axial strain rate)
@@ -20,7 +20,7 @@ a = ap.parse_args()
 src = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 case = os.path.join(src, "cases", "dem", "biaxial_2d.toml")
 res, failures = {}, 0
-for tag, prep in (("dense", "0.0"), ("loose", "0.5")):
+for tag, prep in (("dense", "0.0"), ("loose", "1.0")):
     out = os.path.join(a.out, tag)
     subprocess.run([a.geosph, "run", case, "--set", f"contacts.grains.preparation_friction={prep}", "--set",
                     "geometry.W=0.5", "--set", "geometry.H=1.0", "--set", "geometry.pack.count=3600", "--out", out,
