@@ -111,14 +111,31 @@ const std::vector<int>& SnapshotData::ints(const std::string& name) const {
   return f && f->integer ? f->ints : no_ints;
 }
 
-void write_snapshot(const std::string& path, const SnapshotData& s) {
+// Writes an HDF5 file through a temporary beside it, renamed into place once complete, so a
+// reader never sees half a file; fill(file) writes the contents; `what` names it in errors.
+template <class Fill>
+void write_h5_atomically(const std::string& path, const char* what, const Fill& fill) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
   hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
   H5Pclose(fcpl);
-  if (file < 0) throw RunError(path + ": cannot create snapshot (is the folder writable?)");
+  if (file < 0) throw RunError(path + ": cannot create the " + what + " file (is the folder writable?)");
   try {
+    fill(file);
+  } catch (...) {
+    H5Fclose(file);
+    std::remove(tmp.c_str());
+    throw;
+  }
+  if (H5Fclose(file) < 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw RunError(path + ": cannot finish the " + what + " file");
+  }
+}
+
+void write_snapshot(const std::string& path, const SnapshotData& s) {
+  write_h5_atomically(path, "snapshot", [&](hid_t file) {
     write_attribute(file, "time", s.time, H5T_NATIVE_DOUBLE);
     write_attribute(file, "step", static_cast<long long>(s.step), H5T_NATIVE_LLONG);
     write_attribute(file, "snapshot", s.index, H5T_NATIVE_INT);
@@ -134,15 +151,7 @@ void write_snapshot(const std::string& path, const SnapshotData& s) {
       if (f.integer) write_dataset(file, name.c_str(), f.ints, hsize_t(f.cols), H5T_NATIVE_INT);
       else write_dataset(file, name.c_str(), f.real, hsize_t(f.cols), real_type());
     }
-  } catch (...) {
-    H5Fclose(file);
-    std::remove(tmp.c_str());
-    throw;
-  }
-  if (H5Fclose(file) < 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw RunError(path + ": cannot finish the snapshot file");
-  }
+  });
 }
 
 SnapshotData read_snapshot(const std::string& path) {
@@ -240,21 +249,8 @@ long long dataset_rows(const std::string& path, const char* name) {
 void write_vertices(const std::string& path, std::size_t n) {
   std::vector<int> vertex(n);
   for (std::size_t i = 0; i < n; ++i) vertex[i] = int(i);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file < 0) throw RunError(path + ": cannot create the XDMF vertex file");
-  try {
-    write_dataset(file, "vertex", vertex, 1, H5T_NATIVE_INT);
-  } catch (...) {
-    H5Fclose(file);
-    std::remove(tmp.c_str());
-    throw;
-  }
-  if (H5Fclose(file) < 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw RunError(path + ": cannot finish the XDMF vertex file");
-  }
+  write_h5_atomically(path, "XDMF vertex",
+                      [&](hid_t file) { write_dataset(file, "vertex", vertex, 1, H5T_NATIVE_INT); });
 }
 
 }  // namespace
