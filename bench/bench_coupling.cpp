@@ -19,7 +19,7 @@ namespace geosph::bench {
 // dp = soil_height / n gives about 1.125 n^2 soil + water particles (+ walls) in 2D; in 3D (the
 // slab periodic over 0.16 m, which must hold 11.25 dp: n >= 29) about 18 n^2 particles in all.
 template <int D>
-std::unique_ptr<Simulation<D>> submerged_column(int target_particles) {
+std::unique_ptr<System<D>> submerged_column(int target_particles) {
   if (D == 3)
     return started<D>("submerged_column_3d.toml", "soil_height", std::max(29.0, std::sqrt(target_particles / 18.0)));
   return started<D>("submerged_column_2d.toml", "soil_height", std::sqrt(target_particles / 1.125));
@@ -68,7 +68,7 @@ void BM_LandslideStep(benchmark::State& state) {
   const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml",
                            {"dp=" + std::to_string(state.range(0) * 1e-6),
                             std::string("coupling.multi_rate=") + (state.range(1) ? "true" : "false")});
-  Simulation<2> sim(c);
+  System<2> sim(c);
   sim.initialise();
   for (int k = 0; k < 200; ++k) sim.advance(sim.next_dt());
   double simulated = 0;

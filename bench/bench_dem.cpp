@@ -9,22 +9,22 @@
 
 #include "case/case.hpp"
 #include "dem/dem_kernels.hpp"
-#include "dem/dem_simulation.hpp"
+#include "sim/system.hpp"
 
 namespace geosph::bench {
 namespace {
 
-std::unique_ptr<DemSimulation<3>> settling() {
+std::unique_ptr<System<3>> settling() {
   const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/dem/dem_settle_3d.toml", {});
-  auto sim = std::make_unique<DemSimulation<3>>(c);
+  auto sim = std::make_unique<System<3>>(c);
   sim->initialise();
   for (int k = 0; k < 200; ++k) sim->advance(sim->next_dt());
   return sim;
 }
 
 // pairs in the table (each once) and those touching
-void count_pairs(DemSimulation<3>& sim, benchmark::State& state) {
-  const GrainTotals t = grain_totals(sim.grains(), sim.params());
+void count_pairs(System<3>& sim, benchmark::State& state) {
+  const GrainTotals t = grain_totals(sim.grains(), sim.grain_params());
   auto nn = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.grains().nn);
   double entries = 0;
   for (int i = 0; i < sim.particles(); ++i) entries += nn(i);
@@ -46,7 +46,7 @@ void BM_DemContactForces(benchmark::State& state) {
   auto sim = settling();
   const double dt = sim->next_dt();
   for (auto _ : state) {
-    grain_forces(sim->grains(), sim->params(), dt);
+    grain_forces(sim->grains(), sim->grain_params(), dt);
     Kokkos::fence();
   }
   auto nn = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim->grains().nn);

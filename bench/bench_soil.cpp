@@ -19,14 +19,14 @@ namespace geosph::bench {
 // width / N gives N^2 / 2 soil particles in 2D (0.2 x 0.1 m block); the 3D slab is 8 dp deep at
 // its default spacing and keeps its depth in metres, so N^2 / 2 x depth / dp.
 template <int D>
-std::unique_ptr<Simulation<D>> column_collapse(int target_soil) {
+std::unique_ptr<System<D>> column_collapse(int target_soil) {
   return started<D>(D == 2 ? "column_collapse_2d.toml" : "column_collapse_3d.toml", "width",
                     D == 2 ? std::sqrt(2.0 * target_soil) : std::cbrt(2.0 * target_soil / 0.2));
 }
 
 // The soil gather's interactions: soil particles with their soil and wall neighbours.
 template <int D>
-double soil_interactions(Simulation<D>& sim) {
+double soil_interactions(System<D>& sim) {
   const Particles<D> P = sim.particle_views();
   return neighbour_pairs(sim, P.soil_begin(), P.soil_end(), int(Kind::Fluid));
 }

@@ -17,8 +17,15 @@ add_library(geosph_core STATIC
   geometry/fill.cpp
   io/text_files.cpp
   io/snapshot.cpp
-  sim/simulation.cpp
-  dem/dem_simulation.cpp
+  sim/system.cpp
+  sim/sph_tables.cpp
+  sim/grain_tables.cpp
+  sim/initial_state.cpp
+  sim/neighbours.cpp
+  sim/step.cpp
+  sim/state_checks.cpp
+  sim/state_io.cpp
+  sim/system_probes.cpp
   dem/contact_table.cpp
   dem/packing.cpp
   sim/run.cpp

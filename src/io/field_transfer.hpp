@@ -1,5 +1,7 @@
-// Copies between a device field and a snapshot dataset (host). Vectors of 2D cases become
-// 3 columns (z = 0) so ParaView reads them as vectors; other tables keep their columns.
+// Copies between a device field and a snapshot dataset (host), for every store (SPH particles,
+// grains). Vectors of 2D cases become 3 columns (z = 0) so ParaView reads them as vectors; other
+// tables keep their columns, in storage order unless `order` maps snapshot column k to storage
+// column order[k] (the SPH stress tensors: storage xx yy zz xy xz yz, XDMF's Tensor6 order).
 #pragma once
 #include <Kokkos_Core.hpp>
 
@@ -18,7 +20,7 @@ int snapshot_columns(const V& view) {
 }
 
 template <class V>
-SnapshotField field_to_host(const V& view, int n, FieldIo io) {
+SnapshotField field_to_host(const V& view, int n, FieldIo io, const int* order = nullptr) {
   using T = typename V::non_const_value_type;
   SnapshotField f;
   f.name = io.dataset;
@@ -30,7 +32,7 @@ SnapshotField field_to_host(const V& view, int n, FieldIo io) {
   for (int i = 0; i < n; ++i) {
     if constexpr (int(V::rank) == 1) out[i] = h(i);
     else
-      for (int k = 0; k < int(h.extent(1)); ++k) out[std::size_t(i) * f.cols + k] = h(i, k);
+      for (int k = 0; k < int(h.extent(1)); ++k) out[std::size_t(i) * f.cols + k] = h(i, order ? order[k] : k);
   }
   if constexpr (std::is_same<T, int>::value) f.ints = std::move(out);
   else f.real = std::move(out);
@@ -38,7 +40,7 @@ SnapshotField field_to_host(const V& view, int n, FieldIo io) {
 }
 
 template <class V>
-void field_from_host(const SnapshotField& f, int n, const V& view) {
+void field_from_host(const SnapshotField& f, int n, const V& view, const int* order = nullptr) {
   using T = typename V::non_const_value_type;
   const std::vector<T>* in;
   if constexpr (std::is_same<T, int>::value) in = &f.ints;
@@ -51,7 +53,7 @@ void field_from_host(const SnapshotField& f, int n, const V& view) {
   for (int i = 0; i < n; ++i) {
     if constexpr (int(V::rank) == 1) h(i) = (*in)[i];
     else
-      for (int k = 0; k < int(h.extent(1)); ++k) h(i, k) = (*in)[std::size_t(i) * cols + k];
+      for (int k = 0; k < int(h.extent(1)); ++k) h(i, order ? order[k] : k) = (*in)[std::size_t(i) * cols + k];
   }
   Kokkos::deep_copy(view, h);
 }

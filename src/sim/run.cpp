@@ -18,8 +18,7 @@
 #include "geosph_version.hpp"
 #include "io/snapshot.hpp"
 #include "io/text_files.hpp"
-#include "dem/dem_simulation.hpp"
-#include "sim/simulation.hpp"
+#include "sim/system.hpp"
 #include "sim/soil_report.hpp"
 #include "util/error.hpp"
 
@@ -79,11 +78,8 @@ std::vector<std::vector<double>> earlier_probes(const std::string& path, std::si
   return rows;
 }
 
-template <class Sim>
-constexpr bool is_sph = !std::is_same<Sim, DemSimulation<2>>::value && !std::is_same<Sim, DemSimulation<3>>::value;
-
-// The run loop of either simulation: Simulation<D> (SPH) or DemSimulation<D> (grains).
-template <int D, class Sim>
+// The run loop of a System<D>: whatever its stores hold, the loop is the same.
+template <int D>
 RunResult run_dim(const Case& c, const RunOptions& opt) {
   RunResult r;
   std::error_code ec;
@@ -91,14 +87,12 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
   if (ec) throw InputError(opt.out_dir + ": cannot create the output folder (" + ec.message() + ")");
   const fs::path out(opt.out_dir);
 
-  Sim sim(c);
+  System<D> sim(c);
   for (const auto& p : c.probes) r.probe_names.push_back(p.name);
   r.particles = sim.particles();
-  if constexpr (is_sph<Sim>) {
-    r.walls = sim.walls();
-    r.soil = sim.soil();
-    r.fluid = sim.fluid();
-  }
+  r.walls = sim.walls();
+  r.soil = sim.soil();
+  r.fluid = sim.fluid();
 
   std::vector<XdmfEntry> index;
   int next_index = 0;
@@ -130,22 +124,7 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
   // The resolved case, with what was derived and what built it.
   {
     DerivedValues d;
-    if constexpr (is_sph<Sim>) {
-      d.add("smoothing_length", sim.smoothing_length());
-      d.add("sound_speed", sim.fluid_sound_speeds());
-      if (!c.soils.empty()) {
-        d.add("soil_p_wave_speed", sim.soil_wave_speeds());
-        d.add("soil_particles", (long long)sim.soil());
-      }
-      d.add("particles", (long long)sim.particles());
-      d.add("wall_particles", (long long)sim.walls());
-      d.add("fluid_particles", (long long)sim.fluid());
-    } else {
-      d.add("grains", (long long)sim.particles());
-      d.add("time_step", sim.time_step());
-      d.add("rayleigh_time", sim.critical_time());
-      d.add("skin", sim.skin());
-    }
+    sim.add_derived(d);
     d.add("version", std::string(GEOSPH_VERSION));
     d.add("backend", backend_name());
     d.add("precision", std::string(GEOSPH_PRECISION));
@@ -185,18 +164,8 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
   double next_probe = (std::floor(sim.time() / c.probe_every + 1e-9) + 1) * c.probe_every;
 
   if (!opt.quiet) {
-    if constexpr (is_sph<Sim>) {
-      std::cerr << "geosph: " << c.file << ": " << D << "D, " << sim.particles() << " particles (wall "
-                << sim.walls() << ", soil " << sim.soil() << ", fluid " << sim.fluid() << "), h = " << sim.smoothing_length()
-                << " m, c0 = " << sim.sound_speed() << " m/s, " << backend_threads() << " "
-                << backend_name() << " thread(s); output in " << opt.out_dir << "\n";
-      for (const std::string& w : sim.warnings()) std::cerr << "geosph: warning: " << c.file << ": " << w << "\n";
-    } else {
-      std::cerr << "geosph: " << c.file << ": " << D << "D, " << sim.particles() << " grains, dt = "
-                << sim.time_step() << " s (" << sim.time_step() / sim.critical_time()
-                << " x the Rayleigh time), skin " << sim.skin() << " m, " << backend_threads() << " "
-                << backend_name() << " thread(s); output in " << opt.out_dir << "\n";
-    }
+    std::cerr << "geosph: " << sim.describe(opt.out_dir) << "\n";
+    for (const std::string& w : sim.warnings()) std::cerr << "geosph: warning: " << c.file << ": " << w << "\n";
   }
   const bool tty = !opt.quiet && ::isatty(2);
   const double t_start = sim.time();
@@ -214,7 +183,7 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
       write_file_atomically((out / "probes.csv").string(), probes_csv(r));
       throw RunError(std::string(e.what()) + "\nLast good snapshot: " + r.last_snapshot);
     }
-    if constexpr (is_sph<Sim>) for (const EscapedParticle& e : sim.take_escaped()) {
+    for (const EscapedParticle& e : sim.take_escaped()) {
       if (opt.quiet) continue;
       std::ostringstream l;
       l << (tty ? "\r\033[K" : "") << "geosph: t = " << e.time << " s: a "
@@ -300,15 +269,7 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
     << "  \"case\": \"" << json_escape(c.file) << "\",\n"
     << "  \"status\": \"" << (r.status ? "interrupted" : "finished") << "\",\n"
     << "  \"particles\": " << sim.particles() << ",\n";
-  if constexpr (is_sph<Sim>)
-    j << "  \"particles_by_kind\": {\"wall\": " << sim.walls() << ", \"soil\": " << sim.soil()
-      << ", \"fluid\": " << sim.fluid() << "},\n"
-      << "  \"escaped\": {\"soil\": " << sim.escaped_soil() << ", \"fluid\": " << sim.escaped_fluid() << "},\n"
-      << "  \"neighbour_row_builds\": " << sim.neighbour_row_builds() << ",\n";
-  else
-    j << "  \"grains\": " << sim.particles() << ",\n"
-      << "  \"time_step\": " << sim.time_step() << ",\n"
-      << "  \"neighbour_table_builds\": " << sim.table_builds() << ",\n";
+  j << sim.summary_json();
   j << "  \"steps\": " << r.steps << ",\n"
     << "  \"time\": " << r.time << ",\n"
     << "  \"wall_seconds\": " << r.wall_seconds << ",\n"
@@ -337,51 +298,37 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
   return r;
 }
 
+// `geosph check`: counts, the first time step and a cost estimate from a few real steps after a
+// warm-up one (the set-up, first touch of memory and the first neighbour build made a single
+// timed step several times too slow).
 template <int D>
 std::string check_dim(const Case& c) {
-  Simulation<D> sim(c);
+  System<D> sim(c);
   sim.initialise();
   const double dt = sim.next_dt();
   const double steps = std::ceil(c.t_end / dt);
-  // Cost per step from a few real steps after a warm-up one (the set-up, first touch of memory
-  // and the first neighbour build made a single timed evaluation several times too slow)
   sim.advance(sim.next_dt());
-  const int timed = 5;
+  const int timed = sim.has_grains() ? 20 : 5;
   const auto t0 = Clock::now();
   for (int k = 0; k < timed; ++k) sim.advance(sim.next_dt());
   const double per_step = seconds_since(t0) / timed;
   std::ostringstream o;
-  o << c.file << ": " << D << "D, dp = " << c.dp << " m, h = " << sim.smoothing_length() << " m\n"
-    << "particles: " << sim.particles() << " (wall " << sim.walls() << ", soil " << sim.soil()
-    << ", fluid " << sim.fluid() << ")\n"
-    << "speed of sound (largest of fluid c0 and soil P-wave): " << sim.sound_speed() << " m/s\n"
-    << "first dt: " << std::scientific << std::setprecision(3) << dt << " s\n" << std::defaultfloat
-    << "estimated cost: about " << steps << " steps, " << std::setprecision(3)
-    << steps * sim.particles() << " particle-steps, roughly " << format_seconds(steps * per_step)
-    << " on " << backend_threads() << " " << backend_name() << " thread(s) (from " << timed
-    << " timed steps; dt shrinks as the flow speeds up, output adds to it)\n";
-  return o.str();
-}
-
-template <int D>
-std::string check_dem(const Case& c) {
-  DemSimulation<D> sim(c);
-  sim.initialise();
-  const double dt = sim.next_dt();
-  const double steps = std::ceil(c.t_end / dt);
-  sim.advance(dt);
-  const int timed = 20;
-  const auto t0 = Clock::now();
-  for (int k = 0; k < timed; ++k) sim.advance(dt);
-  const double per_step = seconds_since(t0) / timed;
-  std::ostringstream o;
-  o << c.file << ": " << D << "D, " << sim.particles() << " grains\n"
-    << "time step: " << std::scientific << std::setprecision(3) << dt << " s (" << std::defaultfloat
-    << dt / sim.critical_time() << " x the Rayleigh time " << sim.critical_time() << " s), skin "
-    << sim.skin() << " m\n"
-    << "estimated cost: about " << steps << " steps, " << std::setprecision(3) << steps * sim.particles()
+  o << c.file << ": " << D << "D, ";
+  if (sim.has_sph())
+    o << "dp = " << c.dp << " m, h = " << sim.smoothing_length() << " m\n"
+      << "particles: " << sim.particles() << " (wall " << sim.walls() << ", soil " << sim.soil()
+      << ", fluid " << sim.fluid() << ")\n"
+      << "speed of sound (largest of fluid c0 and soil P-wave): " << sim.sound_speed() << " m/s\n"
+      << "first dt: " << std::scientific << std::setprecision(3) << dt << " s\n" << std::defaultfloat;
+  if (sim.has_grains())
+    o << sim.owned().grain << " grains\n"
+      << "time step: " << std::scientific << std::setprecision(3) << dt << " s (" << std::defaultfloat
+      << dt / sim.grain_critical_time() << " x the Rayleigh time " << sim.grain_critical_time() << " s), skin "
+      << sim.grain_skin() << " m\n";
+  o << "estimated cost: about " << steps << " steps, " << std::setprecision(3) << steps * sim.particles()
     << " particle-steps, roughly " << format_seconds(steps * per_step) << " on " << backend_threads() << " "
-    << backend_name() << " thread(s) (from " << timed << " timed steps)\n";
+    << backend_name() << " thread(s) (from " << timed << " timed steps"
+    << (sim.has_sph() ? "; dt shrinks as the flow speeds up, output adds to it" : "") << ")\n";
   return o.str();
 }
 
@@ -397,13 +344,9 @@ void install_stop_handlers() {
 }
 
 RunResult run_case(const Case& c, const RunOptions& opt) {
-  if (c.dem.active) return c.dimension == 2 ? run_dim<2, DemSimulation<2>>(c, opt) : run_dim<3, DemSimulation<3>>(c, opt);
-  return c.dimension == 2 ? run_dim<2, Simulation<2>>(c, opt) : run_dim<3, Simulation<3>>(c, opt);
+  return c.dimension == 2 ? run_dim<2>(c, opt) : run_dim<3>(c, opt);
 }
 
-std::string check_case(const Case& c) {
-  if (c.dem.active) return c.dimension == 2 ? check_dem<2>(c) : check_dem<3>(c);
-  return c.dimension == 2 ? check_dim<2>(c) : check_dim<3>(c);
-}
+std::string check_case(const Case& c) { return c.dimension == 2 ? check_dim<2>(c) : check_dim<3>(c); }
 
 }  // namespace geosph

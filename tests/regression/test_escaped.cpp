@@ -12,7 +12,7 @@
 #include "case/case.hpp"
 #include "io/snapshot.hpp"
 #include "sim/run.hpp"
-#include "sim/simulation.hpp"
+#include "sim/system.hpp"
 #include "support/snapshot_compare.hpp"
 #include "util/error.hpp"
 
@@ -88,7 +88,7 @@ double total_mass(Particles<2>& P) {
 
 TEST(Escaped, FreeFallRowsLeaveOnTimeAndMassIsKept) {
   const Case c = load_case(write_case(), {});
-  Simulation<2> sim(c);
+  System<2> sim(c);
   sim.initialise();
   ASSERT_EQ(sim.soil(), 100);
   ASSERT_EQ(sim.fluid(), 50);
@@ -166,7 +166,7 @@ TEST(Escaped, CapAndStopEndTheRunNamingTheParticle) {
   const std::string path = write_case();
   {
     const Case c = load_case(path, {"domain.max_escaped_fraction=0.05"});  // 7.5 of 150
-    Simulation<2> sim(c);
+    System<2> sim(c);
     sim.initialise();
     try {
       while (sim.time() < c.t_end) sim.advance(sim.next_dt());
@@ -180,7 +180,7 @@ TEST(Escaped, CapAndStopEndTheRunNamingTheParticle) {
   }
   {
     const Case c = load_case(path, {"domain.escaped=\"stop\""});
-    Simulation<2> sim(c);
+    System<2> sim(c);
     sim.initialise();
     try {
       while (sim.time() < c.t_end) sim.advance(sim.next_dt());

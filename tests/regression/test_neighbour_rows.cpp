@@ -14,7 +14,7 @@
 #include <string>
 
 #include "case/case.hpp"
-#include "sim/simulation.hpp"
+#include "sim/system.hpp"
 #include "support/relative_gap.hpp"
 
 namespace geosph {
@@ -38,7 +38,7 @@ std::vector<double> host_copy(const V& view, int n) {
 template <int D>
 void check_case(const std::string& name, const std::vector<std::string>& sets) {
   const Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/" + name, sets);
-  Simulation<D> sim(c);
+  System<D> sim(c);
   sim.initialise();
   for (int k = 0; k < 150; ++k) sim.advance(sim.next_dt());
   ASSERT_GE(sim.neighbour_row_builds(), 1);

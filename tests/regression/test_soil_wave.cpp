@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "case/case.hpp"
-#include "sim/simulation.hpp"
+#include "sim/system.hpp"
 
 namespace geosph {
 namespace {
@@ -30,7 +30,7 @@ TEST(SoilWave, ConfinedBarPWaveSpeed) {
       << "[sph]\nkernel = \"wendland\"\nh_over_dp = 1.5\n"
       << "[time]\nend = 1.0\n[domain]\nmin = [0.0, 0.0]\nmax = [0.8, 0.08]\nperiodic = [true, true]\n";
   }
-  Simulation<2> sim(load_case(path, {}));
+  System<2> sim(load_case(path, {}));
   auto& P = sim.particle_views();
   const double K = E / (3 * (1 - 2 * nu)), G = E / (2 * (1 + nu)), cp = std::sqrt((K + 4 * G / 3) / rho);
   const double k = 2 * M_PI / L, amp = 1e-4 * cp;

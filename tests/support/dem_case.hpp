@@ -8,7 +8,7 @@
 #include <string>
 
 #include "case/case.hpp"
-#include "dem/dem_simulation.hpp"
+#include "sim/system.hpp"
 
 namespace geosph {
 
@@ -31,7 +31,7 @@ struct GrainState {
 template <int D>
 class GrainReader {
  public:
-  explicit GrainReader(DemSimulation<D>& sim)
+  explicit GrainReader(System<D>& sim)
       : sim_(sim),
         x_(Kokkos::create_mirror_view(sim.grains().x)),
         v_(Kokkos::create_mirror_view(sim.grains().v)),
@@ -55,7 +55,7 @@ class GrainReader {
   }
 
  private:
-  DemSimulation<D>& sim_;
+  System<D>& sim_;
   typename Kokkos::View<Real* [D]>::HostMirror x_;
   typename Kokkos::View<Real* [D]>::HostMirror v_;
   typename Kokkos::View<Real* [Grains<D>::W]>::HostMirror w_;

@@ -12,7 +12,7 @@
 
 #include "case/case.hpp"
 #include "coupling/drag_laws.hpp"
-#include "sim/simulation.hpp"
+#include "sim/system.hpp"
 
 namespace geosph {
 namespace {
@@ -53,7 +53,7 @@ TEST(DragLaws, InertialGrowth) {
 void check_momentum(const std::string& integration) {
   Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/submerged_column_2d.toml",
                      {"dp=soil_height/20", "coupling.drag_integration=" + integration});
-  Simulation<2> sim(c);
+  System<2> sim(c);
   Particles<2>& P = sim.particle_views();
   // a shear flow of the water through the soil, so the drag is far from zero
   auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.v);
@@ -92,7 +92,7 @@ TEST(CouplingMomentum, ImplicitDragSumsToZero) { check_momentum("implicit"); }
 // checked on the walls at rest.
 TEST(CouplingWalls, SubStepWallsCarrySoilStressOnlyBesideSoil) {
   Case c = load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml", {"dp=0.008"});
-  Simulation<2> sim(c);
+  System<2> sim(c);
   sim.initialise();
   sim.advance(sim.next_dt());
   ASSERT_GT(sim.last_substeps(), 1);

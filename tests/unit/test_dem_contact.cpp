@@ -84,7 +84,7 @@ TEST(DemImpact, ChungOoiTest1TwoSpheres) {
   const std::string text = header(3, 2 * R, dt, "[0.0, 0.0, 0.0]") + material("glass", rho, E, nu) +
                            one_grain("a", "glass", ca, 2 * R, va) + one_grain("b", "glass", cb, 2 * R, vb) +
                            "[contacts.glass]\nrestitution = 1.0\nfriction = 0.0\n";
-  DemSimulation<3> sim(dem_case_from_text("chung_ooi_1", text));
+  System<3> sim(dem_case_from_text("chung_ooi_1", text));
   sim.initialise();
   GrainReader<3> read(sim);
   Impact got;
@@ -123,7 +123,7 @@ TEST(DemImpact, ChungOoiTest1AcrossAPeriodicBoundary) {
                      "[contacts.glass]\nrestitution = 1.0\nfriction = 0.0\n";
   text.replace(text.find("min = [-1.0, -1.0, -1.0]"), 24, "min = [-0.05, -1.0, -1.0]");
   text.replace(text.find("max = [1.0, 1.0, 1.0]"), 21, "max = [0.05, 1.0, 1.0]\nperiodic = [true, false, false]");
-  DemSimulation<3> sim(dem_case_from_text("periodic_impact", text));
+  System<3> sim(dem_case_from_text("periodic_impact", text));
   sim.initialise();
   GrainReader<3> read(sim);
   double overlap_max = 0, force_max = 0;
@@ -159,7 +159,7 @@ Impact sphere_on_plane(const std::string& tag, double R, double E, double nu, do
                            one_grain("ball", "alloy", c, 2 * R, vel) +
                            "[geometry.floor]\ntype = \"plane\"\nmaterial = \"rigid\"\npoint = [0.0, 0.0, 0.0]\n"
                            "normal = [0.0, 0.0, 1.0]\n" + k.str();
-  DemSimulation<3> sim(dem_case_from_text(tag, text));
+  System<3> sim(dem_case_from_text(tag, text));
   sim.initialise();
   GrainReader<3> read(sim);
   Impact got;
@@ -237,7 +237,7 @@ void rigid_rotation(int axis_of_preload) {
   const std::string text = header(3, 2 * R, 1e-6, "[0.0, 0.0, 0.0]") + material("g", rho, E, nu) +
                            one_grain("a", "g", ca, 2 * R, z) + one_grain("b", "g", cb, 2 * R, z) +
                            "[contacts.g]\nrestitution = 1.0\nfriction = 10.0\n";
-  DemSimulation<3> sim(dem_case_from_text("rigid_rotation", text));
+  System<3> sim(dem_case_from_text("rigid_rotation", text));
   sim.initialise();
   Grains<3>& G = sim.grains();
   auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G.x);
@@ -247,7 +247,7 @@ void rigid_rotation(int axis_of_preload) {
   // preload: one step of relative tangential sliding along y (in the rotation plane about z) or z
   v(1, axis_of_preload) = 1.0;
   Kokkos::deep_copy(G.v, v);
-  grain_forces(G, sim.params(), dt);
+  grain_forces(G, sim.grain_params(), dt);
   auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G.f);
   const double F0 = std::hypot(f(0, 1), f(0, 2));
   ASSERT_GT(F0, 0);
@@ -271,7 +271,7 @@ void rigid_rotation(int axis_of_preload) {
     Kokkos::deep_copy(G.x, x);
     Kokkos::deep_copy(G.v, v);
     Kokkos::deep_copy(G.w, w);
-    grain_forces(G, sim.params(), dt);
+    grain_forces(G, sim.grain_params(), dt);
   }
   Kokkos::deep_copy(f, G.f);
   const double th = Omega * steps * dt;
@@ -313,7 +313,7 @@ TEST(DemConservation, ForcesAndMomentsSumToZero) {
       "[geometry.pack]\nkind = \"grains\"\ntype = \"box\"\nmaterial = \"g\"\ndiameter = 0.01\n"
       "min = [0.0, 0.0, 0.0]\nmax = [0.0597, 0.0597, 0.0597]\n"
       "[contacts.g]\nrestitution = 0.5\nfriction = 0.3\nrolling = \"epsd\"\nrolling_friction = 0.1\n";
-  DemSimulation<3> sim(dem_case_from_text("newton", text));
+  System<3> sim(dem_case_from_text("newton", text));
   Grains<3>& G = sim.grains();
   // random velocities and spins, so the contacts slide and roll
   auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G.v);
@@ -329,7 +329,7 @@ TEST(DemConservation, ForcesAndMomentsSumToZero) {
   Kokkos::deep_copy(G.w, w);
   sim.initialise();
   for (int k = 0; k < 20; ++k) sim.advance(sim.next_dt());
-  const GrainTotals t = grain_totals(G, sim.params());
+  const GrainTotals t = grain_totals(G, sim.grain_params());
   ASSERT_GT(t.contacts, 200) << "the packing must stay in contact";
   auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G.x);
   auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), G.f);
@@ -363,7 +363,7 @@ TEST(DemTable, OneSidedPairIsReported) {
       "[geometry.pack]\nkind = \"grains\"\ntype = \"box\"\nmaterial = \"g\"\ndiameter = 0.01\n"
       "min = [0.0, 0.0, 0.0]\nmax = [0.0397, 0.0397, 0.0397]\n"
       "[contacts.g]\nrestitution = 0.5\nfriction = 0.3\n";
-  DemSimulation<3> sim(dem_case_from_text("one_sided", text));
+  System<3> sim(dem_case_from_text("one_sided", text));
   sim.initialise();
   Grains<3>& G = sim.grains();
   ASSERT_EQ(link_partner_slots(G), -1) << "a fresh table is symmetric";

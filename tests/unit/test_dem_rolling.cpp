@@ -19,7 +19,7 @@ const double R = 0.01, E = 1e8, nu = 0.3, rho = 2500;
 // One grain resting on the plane (at its equilibrium overlap under gravity) moving along x at v0
 // with spin w0 (about y in 3D, z in 2D), gravity tilted by theta about the other horizontal axis.
 template <int D>
-DemSimulation<D> on_plane(const std::string& tag, double v0, double w0, const std::string& contact,
+System<D> on_plane(const std::string& tag, double v0, double w0, const std::string& contact,
                           double theta_deg = 0) {
   const double mass = D == 3 ? rho * 4.0 / 3.0 * pi * R * R * R : rho * pi * R * R;
   const double th = theta_deg * pi / 180;
@@ -46,7 +46,7 @@ DemSimulation<D> on_plane(const std::string& tag, double v0, double w0, const st
   s << "[materials.g]\nmodel = \"grain\"\ndensity = " << rho << "\nE = " << E << "\nnu = " << nu << "\n"
     << "[materials.rigid]\nmodel = \"grain\"\nrigid = true\n[time]\nend = 10.0\n[dem]\ndt_factor = 0.1\n"
     << "[contacts.all]\n" << (D == 2 ? "normal = \"hertz\"\n" : "") << contact;  // the closed forms' law
-  DemSimulation<D> sim(dem_case_from_text(tag, s.str()));
+  System<D> sim(dem_case_from_text(tag, s.str()));
   sim.initialise();
   return sim;
 }
@@ -62,7 +62,7 @@ void sliding_to_rolling(double mu) {
   const double v0 = 1.0;
   std::ostringstream k;
   k << "restitution = 0.5\nfriction = " << mu << "\n";
-  DemSimulation<D> sim = on_plane<D>(D == 3 ? "slide_roll_3d" : "slide_roll_2d", v0, 0.0, k.str());
+  System<D> sim = on_plane<D>(D == 3 ? "slide_roll_3d" : "slide_roll_2d", v0, 0.0, k.str());
   GrainReader<D> read(sim);
   const double t_expect = D == 3 ? 2 * v0 / (7 * mu * g) : v0 / (3 * mu * g);
   const double v_expect = D == 3 ? 5 * v0 / 7 : 2 * v0 / 3;
@@ -99,7 +99,7 @@ void rolling_stop(double mu_r) {
   const double w0 = D == 3 ? v0 / R : -v0 / R;  // rolling from the start
   std::ostringstream k;
   k << "restitution = 0.5\nfriction = 0.5\nrolling = \"constant_torque\"\nrolling_friction = " << mu_r << "\n";
-  DemSimulation<D> sim = on_plane<D>(D == 3 ? "roll_stop_3d" : "roll_stop_2d", v0, w0, k.str());
+  System<D> sim = on_plane<D>(D == 3 ? "roll_stop_3d" : "roll_stop_2d", v0, w0, k.str());
   GrainReader<D> read(sim);
   const double d_expect = D == 3 ? 7 * v0 * v0 / (10 * mu_r * g) : 3 * v0 * v0 / (4 * mu_r * g);
   const double x0 = read(0).x[0];
@@ -123,7 +123,7 @@ TEST(DemRolling, DiskStopsUnderConstantRollingTorque) { rolling_stop<2>(0.05); }
 double incline_travel(double theta_deg, double mu_r) {
   std::ostringstream k;
   k << "restitution = 0.5\nfriction = 0.8\nrolling = \"epsd\"\nrolling_friction = " << mu_r << "\n";
-  DemSimulation<3> sim = on_plane<3>("incline", 0.0, 0.0, k.str(), theta_deg);
+  System<3> sim = on_plane<3>("incline", 0.0, 0.0, k.str(), theta_deg);
   GrainReader<3> read(sim);
   const double x0 = read(0).x[0];
   while (sim.time() < 0.5) sim.advance(sim.next_dt());

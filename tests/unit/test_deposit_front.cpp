@@ -21,7 +21,7 @@
 #include <string>
 
 #include "case/case.hpp"
-#include "sim/simulation.hpp"
+#include "sim/system.hpp"
 
 namespace geosph {
 namespace {
@@ -55,7 +55,7 @@ Case step_case(int D) {
 template <int D>
 void check_step() {
   const Case c = step_case(D);
-  Simulation<D> sim(c);
+  System<D> sim(c);
   sim.initialise();
   const std::vector<double> v = sim.probe_values();
   ASSERT_EQ(v.size(), 4u);

@@ -13,7 +13,7 @@
 
 #include "case/case.hpp"
 #include "neighbour/row_collect_simd.hpp"
-#include "sim/simulation.hpp"
+#include "sim/system.hpp"
 #include "sph/fluid_rates.hpp"
 #include "support/relative_gap.hpp"
 
@@ -25,7 +25,7 @@ struct Rates {
 };
 
 template <int D>
-Rates rates(Simulation<D>& sim, FluidScratch& scratch) {
+Rates rates(System<D>& sim, FluidScratch& scratch) {
   auto& P = sim.particle_views();
   compute_fluid_rates(P, sim.grid(), sim.fluid_table(), sim.wall_table(), sim.sph_params(), scratch);
   auto drho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.drho);
@@ -44,7 +44,7 @@ Rates rates(Simulation<D>& sim, FluidScratch& scratch) {
 }
 
 template <int D>
-Rates rates(Simulation<D>& sim, bool lanes) {
+Rates rates(System<D>& sim, bool lanes) {
   FluidScratch scratch;
   scratch.lanes = lanes;
   return rates(sim, scratch);
@@ -52,7 +52,7 @@ Rates rates(Simulation<D>& sim, bool lanes) {
 
 // tail: the case's water should end in a partial block (the scalar tail).
 template <int D>
-void expect_lanes_match_scalar(Simulation<D>& sim, bool tail = true) {
+void expect_lanes_match_scalar(System<D>& sim, bool tail = true) {
   if (!GEOSPH_ROW_COLLECT_SIMD || !std::is_same<Real, double>::value)
     GTEST_SKIP() << "the lanes need AVX-512 and double precision (this build runs the scalar gather alone)";
   ASSERT_GE(sim.grid().rows, sim.particle_views().n) << "every particle needs a Verlet row for the lanes to run";
@@ -77,7 +77,7 @@ void expect_lanes_match_scalar(Simulation<D>& sim, bool tail = true) {
 // The dam break at a / 25 after 150 steps: the column is falling and spreading, water against the
 // walls (no-slip: Adami velocities) and a free surface.
 TEST(FluidLanes, MatchTheScalarGatherInADamBreak) {
-  Simulation<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/dam_break_2d.toml", {"dp=a/25"}));
+  System<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/dam_break_2d.toml", {"dp=a/25"}));
   sim.initialise();
   for (int s = 0; s < 150; ++s) sim.advance(sim.next_dt());
   expect_lanes_match_scalar(sim);
@@ -101,7 +101,7 @@ TEST(FluidLanes, MatchTheScalarGatherAcrossAPeriodicSeam) {
       << "[sph]\nkernel = \"wendland\"\nh_over_dp = 1.3\nalpha = 0.1\ndensity_diffusion = \"fourtakas\"\n"
       << "[time]\nend = 1.0\n[domain]\nmin = [0.0, -0.015]\nmax = [0.2, 0.3]\nperiodic = [true, false]\n";
   }
-  Simulation<2> sim(load_case(path, {}));
+  System<2> sim(load_case(path, {}));
   auto& P = sim.particle_views();
   auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.x);
   auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.v);
@@ -123,7 +123,7 @@ TEST(FluidLanes, MatchTheScalarGatherAcrossAPeriodicSeam) {
 // gradient the soil reads): landslide case 1 at dp = 8 mm after one multi-rate step, the soil
 // block on its slope with water in its pores and the flume's water beside it.
 TEST(FluidLanes, MatchTheScalarGatherWithSoilInTheWater) {
-  Simulation<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml", {"dp=0.008"}));
+  System<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml", {"dp=0.008"}));
   sim.initialise();
   sim.advance(sim.next_dt());
   ASSERT_TRUE(sim.particle_views().coupling_fields);
@@ -133,14 +133,14 @@ TEST(FluidLanes, MatchTheScalarGatherWithSoilInTheWater) {
 // 3D: the dam break slab (periodic across its depth) 100 steps in, and the submerged soil column
 // (soil and water) one step in; the reference is the 3D gather over SIMD rows.
 TEST(FluidLanes, MatchTheRowGatherInA3DDamBreak) {
-  Simulation<3> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/dam_break_3d.toml", {"dp=a/16"}));
+  System<3> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/dam_break_3d.toml", {"dp=a/16"}));
   sim.initialise();
   for (int s = 0; s < 100; ++s) sim.advance(sim.next_dt());
   expect_lanes_match_scalar(sim, false);  // whole blocks (the submerged column has a tail)
 }
 
 TEST(FluidLanes, MatchTheRowGatherWithSoilInTheWater3D) {
-  Simulation<3> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/submerged_column_3d.toml", {}));
+  System<3> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/submerged_column_3d.toml", {}));
   sim.initialise();
   sim.advance(sim.next_dt());
   ASSERT_TRUE(sim.particle_views().coupling_fields);
@@ -151,7 +151,7 @@ TEST(FluidLanes, MatchTheRowGatherWithSoilInTheWater3D) {
 // the law's terms by mask: a NaN in a record no lane reads must not reach the rates (a multiply by
 // the mask instead of a select would spread it). Water in soil (the porous law) and a 3D slab.
 template <int D>
-void expect_nan_records_ignored(Simulation<D>& sim) {
+void expect_nan_records_ignored(System<D>& sim) {
   if (!GEOSPH_ROW_COLLECT_SIMD || !std::is_same<Real, double>::value)
     GTEST_SKIP() << "the lanes need AVX-512 and double precision";
   FluidScratch scratch;
@@ -161,15 +161,17 @@ void expect_nan_records_ignored(Simulation<D>& sim) {
   const Rates poisoned = rates(sim, scratch);
   EXPECT_EQ(mismatches(poisoned.drho, clean.drho), 0u) << "drho";
   EXPECT_EQ(mismatches(poisoned.a, clean.a), 0u) << "a";
-  if (sim.particle_views().coupling_fields) EXPECT_EQ(mismatches(poisoned.grad_p, clean.grad_p), 0u) << "grad_p";
+  if (sim.particle_views().coupling_fields) {
+    EXPECT_EQ(mismatches(poisoned.grad_p, clean.grad_p), 0u) << "grad_p";
+  }
 }
 
 TEST(FluidLanes, NaNInSpareRecordsLeavesTheRates) {
-  Simulation<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml", {"dp=0.008"}));
+  System<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml", {"dp=0.008"}));
   sim.initialise();
   sim.advance(sim.next_dt());
   expect_nan_records_ignored(sim);
-  Simulation<3> slab(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/dam_break_3d.toml", {"dp=a/16"}));
+  System<3> slab(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/dam_break_3d.toml", {"dp=a/16"}));
   slab.initialise();
   expect_nan_records_ignored(slab);
 }

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "case/case.hpp"
-#include "sim/simulation.hpp"
+#include "sim/system.hpp"
 
 namespace geosph {
 namespace {
@@ -38,7 +38,7 @@ Case water_case(bool sloped) {
 
 TEST(Gauge, FollowsASlopedAndAFlatSurface) {
   {
-    Simulation<2> sim(water_case(true));
+    System<2> sim(water_case(true));
     sim.initialise();
     const std::vector<double> v = sim.probe_values();
     ASSERT_EQ(v.size(), 4u);
@@ -50,7 +50,7 @@ TEST(Gauge, FollowsASlopedAndAFlatSurface) {
     }
     EXPECT_TRUE(std::isinf(v[3]) && v[3] < 0) << "no water at x = 0.5";
   }
-  Simulation<2> sim(water_case(false));
+  System<2> sim(water_case(false));
   sim.initialise();
   const std::vector<double> v = sim.probe_values();
   for (int k = 0; k < 3; ++k) {

@@ -13,7 +13,7 @@
 
 #include "case/case.hpp"
 #include "neighbour/row_collect_simd.hpp"
-#include "sim/simulation.hpp"
+#include "sim/system.hpp"
 #include "soil/soil_rates.hpp"
 #include "support/relative_gap.hpp"
 
@@ -24,7 +24,7 @@ struct Rates {
   std::vector<double> drho, a, dsigma, deps_p;
 };
 
-Rates rates(Simulation<2>& sim, SoilScratch& scratch) {
+Rates rates(System<2>& sim, SoilScratch& scratch) {
   auto& P = sim.particle_views();
   compute_soil_rates(P, sim.grid(), sim.soil_table(), sim.wall_table(), sim.sph_params(), scratch);
   auto drho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.drho);
@@ -41,13 +41,13 @@ Rates rates(Simulation<2>& sim, SoilScratch& scratch) {
   return r;
 }
 
-Rates rates(Simulation<2>& sim, bool lanes) {
+Rates rates(System<2>& sim, bool lanes) {
   SoilScratch scratch;
   scratch.lanes = lanes;
   return rates(sim, scratch);
 }
 
-void expect_lanes_match_rows(Simulation<2>& sim) {
+void expect_lanes_match_rows(System<2>& sim) {
   if (!GEOSPH_ROW_COLLECT_SIMD || !std::is_same<Real, double>::value)
     GTEST_SKIP() << "the lanes need AVX-512 and double precision (this build runs the SIMD rows alone)";
   ASSERT_GE(sim.grid().rows, sim.particle_views().n) << "every particle needs a Verlet row for the lanes to run";
@@ -69,7 +69,7 @@ void expect_lanes_match_rows(Simulation<2>& sim) {
 // The column collapse 300 steps in: soil failing and flowing over the floor, walls behind and
 // under it (the scalar pass the lanes flag), a free surface.
 TEST(SoilLanes, MatchTheRowGatherInAColumnCollapse) {
-  Simulation<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/column_collapse_2d.toml", {"dp=width / 41"}));
+  System<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/column_collapse_2d.toml", {"dp=width / 41"}));
   sim.initialise();
   for (int s = 0; s < 300; ++s) sim.advance(sim.next_dt());
   expect_lanes_match_rows(sim);
@@ -78,7 +78,7 @@ TEST(SoilLanes, MatchTheRowGatherInAColumnCollapse) {
 // Soil in water (landslide case 1 at 8 mm, one step in): the soil rows hold water, which the soil
 // gather skips, and the soil walls take the soil's own wall velocities.
 TEST(SoilLanes, MatchTheRowGatherWithWaterInTheRows) {
-  Simulation<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml", {"dp=0.008"}));
+  System<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml", {"dp=0.008"}));
   sim.initialise();
   sim.advance(sim.next_dt());
   ASSERT_TRUE(sim.particle_views().coupling_fields);
@@ -91,7 +91,7 @@ TEST(SoilLanes, MatchTheRowGatherWithWaterInTheRows) {
 TEST(SoilLanes, NaNInMaskedOutAndSpareRecordsLeavesTheRates) {
   if (!GEOSPH_ROW_COLLECT_SIMD || !std::is_same<Real, double>::value)
     GTEST_SKIP() << "the lanes need AVX-512 and double precision";
-  Simulation<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml", {"dp=0.008"}));
+  System<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/landslide_wave_case1_2d.toml", {"dp=0.008"}));
   sim.initialise();
   sim.advance(sim.next_dt());
   SoilScratch scratch;

@@ -9,7 +9,7 @@
 
 #include "case/case.hpp"
 #include "neighbour/cell_grid.hpp"
-#include "sim/simulation.hpp"
+#include "sim/system.hpp"
 #include "soil/soil_rates.hpp"
 #include "soil/stress.hpp"
 
@@ -40,7 +40,7 @@ struct RateErrors {
 
 // v = A x; with sigma = 0 the stress rate is Hooke's law of the strain rate sym(A).
 RateErrors linear_field_errors(bool corrected) {
-  Simulation<2> sim(block_case(corrected, corrected ? "grad_corrected" : "grad_standard"));
+  System<2> sim(block_case(corrected, corrected ? "grad_corrected" : "grad_standard"));
   auto& P = sim.particle_views();
   const double A[2][2] = {{0.3, 0.8}, {-0.5, -0.2}};
   auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.x);
@@ -93,7 +93,7 @@ TEST(SoilSph, StandardVelocityGradientIsApproximateInsideAndWrongAtSurfaces) {
 // sigma(t) of every particle under a rigid rotation x = R(t) X about the block centre, with the
 // rates of the solver's soil gather, integrated by classical RK4 (100 steps over a quarter turn).
 TEST(SoilSph, PrestressedBlockInRigidRotationIsObjective) {
-  Simulation<2> sim(block_case(true, "objectivity"));
+  System<2> sim(block_case(true, "objectivity"));
   Particles<2>& P = sim.particle_views();
   const int n = P.n;
   const double omega = 1.0, cx = 0.1, cy = 0.05;

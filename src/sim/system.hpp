@@ -1,14 +1,29 @@
-// One simulation in D dimensions: the particle set on device, the cell grid, the material
-// tables, and the time stepper. Host orchestration only; the physics lives in kernels/.
+// One system in D dimensions: the state of a case (SPH particles of walls, soil and water, and
+// grains, each store optional) and the one step that advances it. Host orchestration only; the
+// physics lives in kernels/. Each job has its file:
+//   system.cpp         construction: the set-up below, in order
+//   sph_tables.cpp     material tables and SPH / coupling parameters from the case (host, once)
+//   grain_tables.cpp   contact laws, grain walls, the servo box, the grains' time step
+//   initial_state.cpp  particles and grains at t = 0: fill, hydrostatic water, geostatic stress
+//   neighbours.cpp     every cell grid, the Verlet rows and their skin test, the grain table
+//   step.cpp           the step: the sequence of passes, and the time step
+//   state_checks.cpp   the end of a step: the state scan, escaped particles, bad grains
+//   state_io.cpp       capture and restore (snapshots, restart) of both stores
+//   system_probes.cpp  probe set-up and values: one switch for every probe type
 #pragma once
 #include <string>
 #include <vector>
 
 #include "boundary/wall_motion.hpp"
 #include "case/case.hpp"
+#include "case/resolved_case.hpp"
 #include "coupling/coupling_params.hpp"
 #include "core/materials.hpp"
 #include "core/particles.hpp"
+#include "dem/box_walls.hpp"
+#include "dem/dem_kernels.hpp"
+#include "dem/dem_params.hpp"
+#include "dem/grains.hpp"
 #include "diagnostics/step_scan.hpp"
 #include "geometry/fill.hpp"
 #include "io/snapshot.hpp"
@@ -20,7 +35,7 @@
 
 namespace geosph {
 
-// A soil or fluid particle removed because it left the domain (Simulation::take_escaped).
+// A soil or fluid particle removed because it left the domain (System::take_escaped).
 struct EscapedParticle {
   double time = 0;
   Kind kind = Kind::Fluid;
@@ -28,32 +43,48 @@ struct EscapedParticle {
   double rho = 0;
 };
 
-template <int D>
-class Simulation {
- public:
-  // Builds particles from the case geometry and derives every constant. Throws InputError.
-  explicit Simulation(const Case& c);
+// Particles of each kind this process owns, and ghosts it holds copies of (0 until MPI).
+struct KindCounts {
+  int wall = 0, soil = 0, fluid = 0, grain = 0;
+  int total() const { return wall + soil + fluid + grain; }
+};
 
-  // Fresh start: neighbour lists, wall state and the forces at t = 0.
+template <int D>
+class System {
+ public:
+  // Builds the state from the case geometry and derives every constant. Throws InputError.
+  explicit System(const Case& c);
+
+  // Fresh start: neighbour structures, wall state and the forces at t = 0.
   void initialise();
   // Restart: takes the state of a snapshot (forces included), so stepping on is bit-identical.
   void restore(const SnapshotData& s);
   SnapshotData capture(int index) const;
 
-  // Time step from the CFL and force conditions on the current state (multi-rate: the water's).
+  // Time step: SPH from the CFL and force conditions on the current state (multi-rate: the
+  // water's); grains, the fixed step of their contact stiffness.
   double next_dt() const;
   // Soil sub-steps an outer step of dt takes (1 unless [coupling] multi_rate), and the last step's.
   int soil_substeps(double dt) const;
   int last_substeps() const { return last_substeps_; }
-  // One kick-drift-kick step. Throws RunError naming the particle if the state goes bad.
+  // One step (step.cpp). Throws RunError naming the particle or grain if the state goes bad.
   void advance(double dt);
 
   // Probe values, in the case's probe order.
   std::vector<double> probe_values();
 
+  // What the run reports: the start line, the derived values of case.toml, summary.json's lines.
+  std::string describe(const std::string& out_dir) const;
+  void add_derived(DerivedValues& d) const;
+  std::string summary_json() const;
+
   double time() const { return time_; }
   long step() const { return step_; }
-  int particles() const { return P_.n; }
+  bool has_sph() const { return has_sph_; }
+  bool has_grains() const { return has_grains_; }
+  KindCounts owned() const { return {P_.n_wall, P_.n_soil, P_.n - P_.n_wall - P_.n_soil, G_.n}; }
+  KindCounts ghosts() const { return {}; }
+  int particles() const { return owned().total(); }
   int walls() const { return P_.n_wall; }
   int soil() const { return P_.n_soil; }
   int fluid() const { return P_.n - P_.n_wall - P_.n_soil; }
@@ -72,7 +103,7 @@ class Simulation {
   const std::vector<std::string>& warnings() const { return warnings_; }  // set-up warnings, for the user
 
   // Direct access for tests and benchmarks.
-  // One force evaluation at the current state and time; update = false uses grid() as it is
+  // One SPH force evaluation at the current state and time; update = false uses grid() as it is
   // (a test's own cell list) instead of updating the neighbour rows first.
   void evaluate_forces_for_test(bool update = true) {
     hold_neighbours_ = !update;
@@ -96,27 +127,70 @@ class Simulation {
   // P-wave speed sqrt((K + 4G/3) / rho) of each soil.
   const std::vector<double>& soil_wave_speeds() const { return c_soil_; }
 
+  Grains<D>& grains() { return G_; }
+  const DemParams& grain_params() const { return gp_; }
+  // Rebuilds the grain table now (the step does when a grain moved half the skin).
+  void rebuild_table();
+  long grain_table_builds() const { return grain_builds_; }
+  double grain_time_step() const { return grain_dt_; }
+  double grain_critical_time() const { return grain_t_crit_; }
+  double grain_skin() const { return grain_skin_; }
+
  private:
+  // --- set-up (sph_tables.cpp, grain_tables.cpp, initial_state.cpp, neighbours.cpp, probes)
+  void build_sph_tables(const HostParticles& hp);
+  void build_grain_tables(double rmin, double rmax);
+  void fill_particles(const HostParticles& hp);
+  void set_initial_stress(const HostParticles& hp);  // geostatic sigma of the soil (host, once)
+  void warn_geostatic_yield(const SoilSpec& s, const DruckerPrager& cone);  // adds to warnings_
+  void seed_grains(double* rmin, double* rmax);
+  void build_sph_grids();
+  void build_grain_grid(double rmax);
+  void set_up_probes(const HostParticles& hp);
+
+  // --- the step's parts (step.cpp)
+  void reorder_if_due();
   // Neighbour build, wall extrapolation and force evaluation on the current positions, with
   // gravity (and damping) of time t.
   void evaluate_forces(double t);
   void evaluate_soil_forces(double t);  // multi-rate sub-step: soil passes only, coupling held
+  void soil_substeps_of(double dt);      // multi-rate: the soil's k sub-steps of dt / k
   void set_time(double t);              // time-dependent parameters (gravity ramp, damping)
-  double stable_dt(double c, double visc) const;
-  void build_coupling_grids();  // CFL, force and viscous limits for wave speed c
+  double stable_dt(double c, double visc) const;  // CFL, force and viscous limits for wave speed c
+  void fill_pores();  // fresh start: water in the soil takes rho~ = n rho_w(p) and m = rho~ dp^D
+
+  // --- neighbours (neighbours.cpp)
   // grid_'s Verlet rows, rebuilt when stale or when a particle has moved half the skin since the
   // last build (the cell list every call when the skin is 0)
   void update_neighbours();
   bool rows_outrun() const;  // a particle may have moved half the skin since the rows' build
-  void check_state();  // scan soil and fluid; throw RunError on the first bad particle
+  void build_coupling_grids();
+
+  // --- end-of-step checks (state_checks.cpp)
+  void check_state();     // scan soil and fluid; throw RunError on the first bad particle
   bool remove_escaped();  // remove the soil and fluid outside the domain; false if there were none
-  void set_initial_stress(const HostParticles& hp);  // geostatic sigma of the soil (host, once)
-  void warn_geostatic_yield(const SoilSpec& s, const DruckerPrager& cone);  // adds to warnings_
+  void fail_on_bad_grain();
+  [[noreturn]] void fail_on_unpaired(int grain) const;  // RunError naming it
+
+  // --- grains' helpers (grain_tables.cpp, system_probes.cpp, state_io.cpp)
+  void use_grain_laws(bool preparation);  // uploads the preparation or the final contact-law table
+  double box_length(int axis) const;
+  std::vector<double> wall_loads() const;  // elastic normal force on each wall (last control)
+  double box_probe(const ProbeSpec& pr);
   double probe_displacement(const ProbeSpec& pr, int* count) const;  // mean soil displacement in the probe's box
-  void fill_pores();  // fresh start: water in the soil takes rho~ = n rho_w(p) and m = rho~ dp^D
+  SnapshotField contact_network() const;  // the snapshot's force-chain table
+  void capture_grains(SnapshotData& s) const;
+  void restore_grains(const SnapshotData& s);
+  void capture_sph(SnapshotData& s) const;
+  void restore_sph(const SnapshotData& s);
 
   Case case_;
+  bool has_sph_ = false, has_grains_ = false;
   std::vector<std::string> warnings_;
+  double time_ = 0;
+  long step_ = 0;
+
+  // SPH particles (walls, soil, water) and what their passes read
   Particles<D> P_;
   CellGrid<D> grid_;     // every particle, SPH support; Verlet rows unless [sph] neighbour_skin = 0
   double skin_ = 0;      // Verlet skin (m)
@@ -150,9 +224,18 @@ class Simulation {
   int moving_made_ = 0;  // soil and fluid particles the case made (the escaped fraction's base)
   int escaped_soil_ = 0, escaped_fluid_ = 0;
   std::vector<EscapedParticle> escaped_log_;
-  double time_ = 0;
-  long step_ = 0;
   StepScan scan_;
+
+  // grains and what their passes read
+  Grains<D> G_;
+  DemParams gp_;
+  CellGrid<D> grain_grid_;
+  GrainTableScratch grain_old_;
+  std::vector<ContactLaw> laws_final_, laws_prep_, wall_laws_final_, wall_laws_prep_;
+  bool grain_preparing_ = false;
+  bool grain_moving_walls_ = false;
+  double grain_dt_ = 0, grain_t_crit_ = 0, grain_skin_ = 0;
+  long grain_builds_ = 0;
 };
 
 }  // namespace geosph
