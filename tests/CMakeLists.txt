@@ -28,6 +28,7 @@ geosph_gtest(unit_soil_lanes unit/test_soil_lanes.cpp)
 geosph_gtest(unit_kernels unit/test_kernels.cpp unit/test_particles.cpp unit/test_gauge.cpp)
 geosph_gtest(unit_case unit/test_case.cpp unit/test_convergence.cpp unit/test_fill.cpp)
 geosph_gtest(unit_coupling unit/test_coupling.cpp)
+geosph_gtest(unit_pass_fields unit/test_pass_fields.cpp)
 geosph_gtest(unit_dem_contact unit/test_dem_contact.cpp)
 # tens of thousands of steps of one grain: unit, not quick (the sanitizer preset took 7 min on it)
 geosph_gtest(unit_dem_rolling unit/test_dem_rolling.cpp)
@@ -115,4 +116,5 @@ set_tests_properties(cli_paraview_readers PROPERTIES TIMEOUT 180 SKIP_RETURN_COD
 # Quick tests (seconds each): what CI also runs in the float and debug presets.
 set_tests_properties(cli_bad_input cli_interrupt cli_bootstrap_missing_package PROPERTIES LABELS "cli;quick")
 set_tests_properties(unit_neighbour unit_fluid_lanes unit_soil_lanes unit_kernels unit_case unit_coupling unit_soil_kernels unit_dem_contact
+                     unit_pass_fields
                      PROPERTIES LABELS "unit;quick")

@@ -91,7 +91,10 @@ void System<D>::build_grain_grid(double rmax) {
 template <int D>
 void System<D>::rebuild_table() {
   int unpaired = -1;
-  const int most = build_grain_table(G_, grain_grid_, grain_old_, Real(grain_skin_), &unpaired);
+  int most = 0;
+  pass(passes::grain_table, [&] {
+    most = build_grain_table(G_, grain_grid_, grain_old_, Real(grain_skin_), &unpaired);
+  });
   ++grain_builds_;
   if (unpaired >= 0) fail_on_unpaired(unpaired);
   if (most > G_.slots) {

@@ -38,7 +38,8 @@ bool System<D>::remove_escaped() {
     escaped_log_.push_back(e);
     last = e;
   }
-  const int soil_removed = remove_particles(P_, flag);
+  int soil_removed = 0;
+  pass(passes::remove_escaped, [&] { soil_removed = remove_particles(P_, flag); });
   rows_stale_ = true;
   escaped_soil_ += soil_removed;
   escaped_fluid_ += k - soil_removed;
@@ -60,7 +61,7 @@ bool System<D>::remove_escaped() {
 
 template <int D>
 void System<D>::check_state() {
-  scan_ = scan_particles(P_, grid_, motions_.extent(0) > 0);
+  pass(passes::finish, [&] { scan_ = scan_particles(P_, grid_, motions_.extent(0) > 0); });
   if (scan_.bad < 0) return;
   if (case_.remove_escaped && scan_.bad >= P_.soil_begin() && remove_escaped()) {
     scan_ = scan_particles(P_, grid_, motions_.extent(0) > 0);  // speeds without the removed

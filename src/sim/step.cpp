@@ -23,20 +23,20 @@ void System<D>::advance(double dt) {
   const Phases water = multi_rate_ ? Phases::Fluid : Phases::All;
   Real moved2 = 0;
   if (has_sph_) {
-    reorder_if_due();                                       // storage by cell, every few steps
+    reorder_if_due();  // storage by cell, every few steps
     prm_.dt = Real(dt);
-    if (multi_rate_) hold_soil_start(P_);
-    predict(P_, grid_, fluids_, soils_, Real(dt), water);   // v, x, rho to the midpoint
-    move_walls(P_, walls_, motions_, time_, t_mid, true);   // prescribed walls to the midpoint
+    if (multi_rate_) pass(passes::hold_soil_start, [&] { hold_soil_start(P_); });
+    pass(passes::predict, [&] { predict(P_, grid_, fluids_, soils_, Real(dt), water); });
+    pass(passes::move_walls, [&] { move_walls(P_, walls_, motions_, time_, t_mid, true); });
     // (halo: none until MPI)
-    evaluate_forces(t_mid);                                 // neighbours, then every force pass
-    correct(P_, grid_, fluids_, soils_, Real(dt), water);   // x, v, rho over dt
+    evaluate_forces(t_mid);  // neighbours, then every force pass
+    pass(passes::correct, [&] { correct(P_, grid_, fluids_, soils_, Real(dt), water); });
     if (multi_rate_) soil_substeps_of(dt);
-    move_walls(P_, walls_, motions_, time_, t_end, false);  // prescribed walls to the step's end
+    pass(passes::move_walls, [&] { move_walls(P_, walls_, motions_, time_, t_end, false); });
   }
   if (has_grains_) {
-    moved2 = kick_drift(G_, gp_, dt);                       // v += dt/2 f/m, x += dt v
-    if (grain_moving_walls_) move_walls(gp_, dt);           // plane walls: p += u dt
+    pass(passes::kick_drift, [&] { moved2 = kick_drift(G_, gp_, dt); });  // v += dt/2 f/m, x += dt v
+    if (grain_moving_walls_) move_walls(gp_, dt);                          // plane walls: p += u dt
   }
   time_ = t_end;
   ++step_;
@@ -44,11 +44,11 @@ void System<D>::advance(double dt) {
     if (moved2 >= bad_move) fail_on_bad_grain();
     if (moved2 > Real(0.25 * grain_skin_ * grain_skin_)) rebuild_table();  // neighbours
     if (grain_preparing_ && time_ >= case_.dem.preparation_end - 1e-12) use_grain_laws(false);  // once
-    grain_forces(G_, gp_, dt);                              // contacts: pairs, then each grain's sums
-    kick(G_, dt);                                           // v += dt/2 f/m
-    control_walls(G_, gp_, time_, dt);                      // wall loads, the servo's next speeds
+    pass(passes::grain_forces, [&] { grain_forces(G_, gp_, dt); });  // pairs, then each grain's sums
+    pass(passes::kick, [&] { kick(G_, dt); });                         // v += dt/2 f/m
+    pass(passes::servo_walls, [&] { control_walls(G_, gp_, time_, dt); });  // wall loads, servo speeds
   }
-  if (has_sph_) check_state();                              // state scan, escaped particles
+  if (has_sph_) check_state();  // state scan, escaped particles
 }
 
 template <int D>
@@ -57,20 +57,20 @@ void System<D>::evaluate_forces(double t) {
   // The passes of one force evaluation, in order. Each model's pass writes its own particles'
   // rates; later passes add to the accelerations (never overwrite), so the friction cap at soil
   // walls, last, caps the sum of every force on the soil.
-  if (!hold_neighbours_) update_neighbours();
+  if (!hold_neighbours_) pass(passes::neighbours, [&] { update_neighbours(); });
   if (coupled()) {  // porosity first: the water's pressure and the walls' extrapolation use it
     build_coupling_grids();
-    compute_porosity(P_, grid_c_, grid_cs_, soils_, fluids_, walls_, cp_);
+    pass(passes::porosity_pass, [&] { compute_porosity(P_, grid_c_, grid_cs_, soils_, fluids_, walls_, cp_); });
   }
-  extrapolate_wall_state(P_, grid_, fluids_, walls_, soils_, prm_);
-  compute_artificial_stress(P_, soils_);
-  compute_fluid_rates(P_, grid_, fluids_, walls_, prm_, fluid_scratch_);
-  compute_soil_rates(P_, grid_, soils_, walls_, prm_, soil_scratch_);
+  pass(passes::wall_state, [&] { extrapolate_wall_state(P_, grid_, fluids_, walls_, soils_, prm_); });
+  pass(passes::artificial_stress, [&] { compute_artificial_stress(P_, soils_); });
+  pass(passes::fluid_rates, [&] { compute_fluid_rates(P_, grid_, fluids_, walls_, prm_, fluid_scratch_); });
+  pass(passes::soil_rates, [&] { compute_soil_rates(P_, grid_, soils_, walls_, prm_, soil_scratch_); });
   if (coupled()) {
     cp_.dt = prm_.dt;
-    compute_interaction(P_, grid_, grid_s_, soils_, walls_, cp_);
+    pass(passes::interaction, [&] { compute_interaction(P_, grid_, grid_s_, soils_, walls_, cp_); });
   }
-  apply_soil_wall_friction(P_, grid_, walls_, prm_);
+  pass(passes::wall_friction, [&] { apply_soil_wall_friction(P_, grid_, walls_, prm_); });
 }
 
 // The soil's k sub-steps of an outer step dt (multi-rate), the coupling force held at the outer
@@ -82,10 +82,10 @@ void System<D>::soil_substeps_of(double dt) {
   prm_.dt = Real(ds);
   for (int s = 0; s < k; ++s) {
     const double t0 = time_ + s * ds;
-    predict(P_, grid_, fluids_, soils_, Real(ds), Phases::Soil);
-    move_walls(P_, walls_, motions_, time_, t0 + 0.5 * ds, false);
+    pass(passes::predict, [&] { predict(P_, grid_, fluids_, soils_, Real(ds), Phases::Soil); });
+    pass(passes::move_walls, [&] { move_walls(P_, walls_, motions_, time_, t0 + 0.5 * ds, false); });
     evaluate_soil_forces(t0 + 0.5 * ds);
-    correct(P_, grid_, fluids_, soils_, Real(ds), Phases::Soil);
+    pass(passes::correct, [&] { correct(P_, grid_, fluids_, soils_, Real(ds), Phases::Soil); });
   }
   last_substeps_ = k;
 }
@@ -94,18 +94,18 @@ template <int D>
 void System<D>::evaluate_soil_forces(double t) {
   set_time(t);
   build_cell_list(grid_s_, P_.x, P_.soil_end());  // storage order: walls, then soil
-  extrapolate_wall_state(P_, grid_s_, fluids_, walls_, soils_, prm_, true);
-  compute_artificial_stress(P_, soils_);
-  compute_soil_rates(P_, grid_s_, soils_, walls_, prm_, soil_scratch_);
-  add_held_coupling_force(P_, soils_);
-  apply_soil_wall_friction(P_, grid_s_, walls_, prm_);
+  pass(passes::wall_state, [&] { extrapolate_wall_state(P_, grid_s_, fluids_, walls_, soils_, prm_, true); });
+  pass(passes::artificial_stress, [&] { compute_artificial_stress(P_, soils_); });
+  pass(passes::soil_rates, [&] { compute_soil_rates(P_, grid_s_, soils_, walls_, prm_, soil_scratch_); });
+  pass(passes::held_coupling, [&] { add_held_coupling_force(P_, soils_); });
+  pass(passes::wall_friction, [&] { apply_soil_wall_friction(P_, grid_s_, walls_, prm_); });
 }
 
 template <int D>
 void System<D>::reorder_if_due() {
   if (case_.reorder_every > 0 && step_ > 0 && step_ % case_.reorder_every == 0) {
     build_cell_list(grid_, P_.x, P_.n);  // cells of the current state, so restarts reorder alike
-    reorder_by_cell(P_, grid_, reorder_scratch_);
+    pass(passes::reorder, [&] { reorder_by_cell(P_, grid_, reorder_scratch_); });
     rows_stale_ = true;
   }
 }
@@ -117,15 +117,15 @@ void System<D>::initialise() {
     build_cell_list(grid_, P_.x, P_.n);
     reorder_by_cell(P_, grid_, reorder_scratch_);
     rows_stale_ = true;
-    fill_pores();
-    update_fluid_pressure(P_, fluids_);
+    pass(passes::fill_pores, [&] { fill_pores(); });
+    pass(passes::fluid_pressure, [&] { update_fluid_pressure(P_, fluids_); });
     evaluate_forces(time_);
     check_state();
   }
   if (has_grains_) {
     rebuild_table();
-    grain_forces(G_, gp_, grain_dt_);
-    control_walls(G_, gp_, time_, grain_dt_);
+    pass(passes::grain_forces, [&] { grain_forces(G_, gp_, grain_dt_); });
+    pass(passes::servo_walls, [&] { control_walls(G_, gp_, time_, grain_dt_); });
     fail_on_bad_grain();
   }
 }

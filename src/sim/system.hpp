@@ -29,6 +29,8 @@
 #include "io/snapshot.hpp"
 #include "neighbour/cell_grid.hpp"
 #include "neighbour/reorder.hpp"
+#include "sim/pass_check.hpp"
+#include "sim/passes.hpp"
 #include "soil/soil_rates.hpp"
 #include "sph/fluid_rates.hpp"
 #include "sph/sph_params.hpp"
@@ -149,6 +151,11 @@ class System {
   void set_up_probes(const HostParticles& hp);
 
   // --- the step's parts (step.cpp)
+  // One pass of the step: runs f, checking the pass's declared write set (sim/pass_check.hpp).
+  template <class F>
+  void pass(const Pass& p, F&& f) {
+    run_pass(p, P_, G_, f);
+  }
   void reorder_if_due();
   // Neighbour build, wall extrapolation and force evaluation on the current positions, with
   // gravity (and damping) of time t.
