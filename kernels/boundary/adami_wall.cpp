@@ -28,13 +28,14 @@ struct AdamiWall {
     Vec<D> sumRhoRW = Vec<D>::zero(), sumRhoRWs = Vec<D>::zero(), sumVW = Vec<D>::zero();
     Real sumWallS = 0;
     Vec<D> sumVWS = Vec<D>::zero();
-    Vec<D> sumGrad = Vec<D>::zero();  // points from the wall into the fluid / soil
+    Vec<D> sumGrad = Vec<D>::zero();      // points from the wall into the fluid / soil
     Vec<D> sumGradWall = Vec<D>::zero();  // along the wall's own normal (the wall's geometry)
     SymTensor sumSigW = SymTensor::zero();
     // A wall whose Verlet row holds only walls has no fluid or soil in reach until the rows are
     // rebuilt: its sums stay zero, so its loop (the costly part) is skipped.
     bool reach = !(w < grid.rows);
-    for (std::size_t k = reach ? 0 : grid.row_begin(w), end = reach ? 0 : grid.row_end(w); k < end && !reach; ++k)
+    for (std::size_t k = reach ? 0 : grid.row_begin(w), end = reach ? 0 : grid.row_end(w);
+         k < end && !reach; ++k)
       reach = P.kind(grid.row_nbr(k)) != int(Kind::Wall);
     // Soil sub-steps scan a grid of walls and soil without rows. A wall whose cells hold no soil
     // (storage order: soil indices follow the walls') gets sigma = 0 and vg_soil = v_w whatever
@@ -49,39 +50,42 @@ struct AdamiWall {
       grid.for_each_range(x_w, soil_in);
       reach = any;
     }
-    if (reach) grid.for_each_neighbour(x_w, w, [&](int j, const Vec<D>& r_wj, Real r) GEOSPH_INLINE_LAMBDA {
-      const int kind_j = P.kind(j);
-      if (kind_j == int(Kind::Wall)) {
-        if (!wall_normal) return;
-        // the wall's geometric volume, not m / rho: this pass writes the walls' rho
-        const Real V_j = P.m(j) / walls(P.mat(j)).rho_ref;
-        sumGradWall += (V_j * prm.kernel.dWdr_over_r(r)) * r_wj;
-        return;
-      }
-      const Real W = prm.kernel.W(r);
-      // soil and water in one case: each phase mirrors its own velocity (vg water, vg_soil soil)
-      if (porous && kind_j == int(Kind::Soil)) {
-        sumWallS += W;
-        sumVWS += W * load<D>(P.v, j);
-      } else {
-        sumWall += W;
-        sumVW += W * load<D>(P.v, j);
-      }
-      if (wall_normal) sumGrad += (P.m(j) / P.rho(j) * prm.kernel.dWdr_over_r(r)) * r_wj;
-      if (kind_j == int(Kind::Fluid)) {
-        // the true water density: rho~ / n in a coupled case
-        const Real rho_j = porous ? P.rho(j) / P.porosity(j) : P.rho(j);
-        sumW += W;
-        sumPW += P.p(j) * W;
-        sumRhoRW += (rho_j * W) * r_wj;
-      } else {
-        // effective stress: under water the soil weighs its buoyant density rho (1 - wet rho_w / rho_g)
-        const Real rho_j = porous ? P.rho(j) * (Real(1) - P.wet(j) * soils(P.mat(j)).buoyancy_ratio) : P.rho(j);
-        sumWs += W;
-        sumSigW = sumSigW + W * load_tensor(P.sigma, j);
-        sumRhoRWs += (rho_j * W) * r_wj;
-      }
-    });
+    if (reach)
+      grid.for_each_neighbour(x_w, w, [&](int j, const Vec<D>& r_wj, Real r) GEOSPH_INLINE_LAMBDA {
+        const int kind_j = P.kind(j);
+        if (kind_j == int(Kind::Wall)) {
+          if (!wall_normal) return;
+          // the wall's geometric volume, not m / rho: this pass writes the walls' rho
+          const Real V_j = P.m(j) / walls(P.mat(j)).rho_ref;
+          sumGradWall += (V_j * prm.kernel.dWdr_over_r(r)) * r_wj;
+          return;
+        }
+        const Real W = prm.kernel.W(r);
+        // soil and water in one case: each phase mirrors its own velocity (vg water, vg_soil soil)
+        if (porous && kind_j == int(Kind::Soil)) {
+          sumWallS += W;
+          sumVWS += W * load<D>(P.v, j);
+        } else {
+          sumWall += W;
+          sumVW += W * load<D>(P.v, j);
+        }
+        if (wall_normal) sumGrad += (P.m(j) / P.rho(j) * prm.kernel.dWdr_over_r(r)) * r_wj;
+        if (kind_j == int(Kind::Fluid)) {
+          // the true water density: rho~ / n in a coupled case
+          const Real rho_j = porous ? P.rho(j) / P.porosity(j) : P.rho(j);
+          sumW += W;
+          sumPW += P.p(j) * W;
+          sumRhoRW += (rho_j * W) * r_wj;
+        } else {
+          // effective stress: under water the soil weighs its buoyant density rho (1 - wet rho_w /
+          // rho_g)
+          const Real rho_j =
+              porous ? P.rho(j) * (Real(1) - P.wet(j) * soils(P.mat(j)).buoyancy_ratio) : P.rho(j);
+          sumWs += W;
+          sumSigW = sumSigW + W * load_tensor(P.sigma, j);
+          sumRhoRWs += (rho_j * W) * r_wj;
+        }
+      });
     const Vec<D> g_rel = prm.gravity - load<D>(P.a, w);
     if (wm.fluid >= 0 && !soil_only) {
       Real p_w = 0;
@@ -110,12 +114,15 @@ struct AdamiWall {
       }
       store_tensor(P.sigma, w, sig);
     }
-    if (!soil_only) store<D>(P.vg, w, ghost_velocity(wm, v_w, sumWall, sumVW, sumGradWall, sumGrad));
-    if (porous) store<D>(P.vg_soil, w, ghost_velocity(wm, v_w, sumWallS, sumVWS, sumGradWall, sumGrad));
+    if (!soil_only)
+      store<D>(P.vg, w, ghost_velocity(wm, v_w, sumWall, sumVW, sumGradWall, sumGrad));
+    if (porous)
+      store<D>(P.vg_soil, w, ghost_velocity(wm, v_w, sumWallS, sumVWS, sumGradWall, sumGrad));
   }
 
-  KOKKOS_INLINE_FUNCTION Vec<D> ghost_velocity(const WallMaterial& wm, const Vec<D>& v_w, Real sumWall,
-                                               const Vec<D>& sumVW, const Vec<D>& sumGradWall,
+  KOKKOS_INLINE_FUNCTION Vec<D> ghost_velocity(const WallMaterial& wm, const Vec<D>& v_w,
+                                               Real sumWall, const Vec<D>& sumVW,
+                                               const Vec<D>& sumGradWall,
                                                const Vec<D>& sumGrad) const {
     const Vec<D> vt = sumWall > Real(0) ? (Real(1) / sumWall) * sumVW : v_w;
     Vec<D> vg = Real(2) * v_w - vt;  // no-slip: mirrored
@@ -141,16 +148,18 @@ struct AdamiWall {
 
 template <int D>
 void extrapolate_wall_state(const Particles<D>& P, const CellGrid<D>& grid,
-                            const FluidTable& fluids, const WallTable& walls, const SoilTable& soils,
-                            const SphParams<D>& prm, bool soil_only) {
+                            const FluidTable& fluids, const WallTable& walls,
+                            const SoilTable& soils, const SphParams<D>& prm, bool soil_only) {
   if (P.n_wall <= 0) return;
   Kokkos::parallel_for("geosph::boundary::adami_wall", Kokkos::RangePolicy<>(0, P.n_wall),
                        AdamiWall<D>{P, grid, fluids, walls, soils, prm, soil_only});
 }
 
 template void extrapolate_wall_state<2>(const Particles<2>&, const CellGrid<2>&, const FluidTable&,
-                                        const WallTable&, const SoilTable&, const SphParams<2>&, bool);
+                                        const WallTable&, const SoilTable&, const SphParams<2>&,
+                                        bool);
 template void extrapolate_wall_state<3>(const Particles<3>&, const CellGrid<3>&, const FluidTable&,
-                                        const WallTable&, const SoilTable&, const SphParams<3>&, bool);
+                                        const WallTable&, const SoilTable&, const SphParams<3>&,
+                                        bool);
 
 }  // namespace geosph

@@ -3,8 +3,8 @@
 namespace geosph {
 
 template <int D>
-void move_walls(const Particles<D>& P, const WallTable& walls, const MotionTable& motions, double t0, double t1,
-                bool start) {
+void move_walls(const Particles<D>& P, const WallTable& walls, const MotionTable& motions,
+                double t0, double t1, bool start) {
   if (P.n_wall <= 0 || motions.extent(0) == 0) return;
   const Particles<D> Q = P;
   Kokkos::parallel_for(
@@ -24,7 +24,9 @@ void move_walls(const Particles<D>& P, const WallTable& walls, const MotionTable
       });
 }
 
-template void move_walls<2>(const Particles<2>&, const WallTable&, const MotionTable&, double, double, bool);
-template void move_walls<3>(const Particles<3>&, const WallTable&, const MotionTable&, double, double, bool);
+template void move_walls<2>(const Particles<2>&, const WallTable&, const MotionTable&, double,
+                            double, bool);
+template void move_walls<3>(const Particles<3>&, const WallTable&, const MotionTable&, double,
+                            double, bool);
 
 }  // namespace geosph

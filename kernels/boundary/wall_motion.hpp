@@ -4,8 +4,8 @@
 // motion bit for bit (positions advance by d(t1) - d(t0) from the snapshot's state).
 //
 // Every law runs on the clock t - start (`start`, default 0: at rest before it).
-// Laws (tau = t / ramp, s(tau) = tau - sin(2 pi tau) / (2 pi): a smooth step, s' = 1 - cos 2 pi tau,
-// zero at both ends, so acceleration and jerk start from zero):
+// Laws (tau = t / ramp, s(tau) = tau - sin(2 pi tau) / (2 pi): a smooth step, s' = 1 - cos 2 pi
+// tau, zero at both ends, so acceleration and jerk start from zero):
 //   translation to a velocity V:      a(t) = V / ramp * s'(tau) for t < ramp, then 0 (v -> V);
 //     with a duration t_end, minus the same law started at t_end - ramp, so it slows smoothly to
 //     rest at t_end, having travelled V (t_end - ramp) (a gate lifted out of the way);
@@ -15,7 +15,6 @@
 //     s((t_end - t) / ramp) over the last ramp seconds before t_end = duration (0: never stops).
 #pragma once
 #include <Kokkos_Core.hpp>
-
 #include <type_traits>
 
 #include "core/compat.hpp"
@@ -28,9 +27,9 @@ enum class MotionLaw : int { ToVelocity = 0, ToAcceleration = 1, Sinusoid = 2 };
 
 struct WallMotion {
   MotionLaw law = MotionLaw::ToVelocity;
-  double dir[3] = {0, 0, 0};  // unit direction
-  double ramp = 0;            // s
-  double target = 0;          // V (m/s) or A (m/s^2)
+  double dir[3] = {0, 0, 0};         // unit direction
+  double ramp = 0;                   // s
+  double target = 0;                 // V (m/s) or A (m/s^2)
   double amplitude = 0, period = 0;  // sinusoid: m, s
   double duration = 0;               // sinusoid, translation to a velocity: s (0 = forever)
   double start = 0;                  // s: the law's clock starts here (at rest before)
@@ -82,7 +81,8 @@ struct WallMotion {
       d = A * T * T * S2 + A * T * S1 * after + 0.5 * A * after * after;
     }
   }
-  KOKKOS_INLINE_FUNCTION static void step(double tau, double T, double& e, double& de, double& dde) {
+  KOKKOS_INLINE_FUNCTION static void step(double tau, double T, double& e, double& de,
+                                          double& dde) {
     constexpr double two_pi = 2 * math::pi;
     e = tau - math::sin(two_pi * tau) / two_pi;
     de = (1 - math::cos(two_pi * tau)) / T;
@@ -96,7 +96,8 @@ struct WallMotion {
       return;
     }
     if (ramp > 0 && t < ramp) step(t / ramp, ramp, e, de, dde);
-    if (ramp > 0 && duration > 0 && t > duration - ramp) {  // ramping down: e(t) = s((t_end - t) / ramp)
+    if (ramp > 0 && duration > 0 &&
+        t > duration - ramp) {  // ramping down: e(t) = s((t_end - t) / ramp)
       double f, df, ddf;
       step((duration - t) / ramp, ramp, f, df, ddf);
       // the product with a rise still under way (duration < 2 ramp)
@@ -115,7 +116,7 @@ using MotionTable = Kokkos::View<WallMotion*>;
 // - d(t0)) dir, v and a of t1. start = true begins a step (x0 = x first); false completes it from
 // the x0 saved then. Walls without motion are left alone.
 template <int D>
-void move_walls(const Particles<D>& P, const WallTable& walls, const MotionTable& motions, double t0, double t1,
-                bool start);
+void move_walls(const Particles<D>& P, const WallTable& walls, const MotionTable& motions,
+                double t0, double t1, bool start);
 
 }  // namespace geosph

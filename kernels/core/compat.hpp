@@ -19,18 +19,54 @@
 
 namespace geosph::math {
 
-template <class T> KOKKOS_INLINE_FUNCTION T sqrt(T x) { return GEOSPH_KOKKOS_MATH::sqrt(x); }
-template <class T> KOKKOS_INLINE_FUNCTION T pow(T x, T y) { return GEOSPH_KOKKOS_MATH::pow(x, y); }
-template <class T> KOKKOS_INLINE_FUNCTION T fabs(T x) { return GEOSPH_KOKKOS_MATH::fabs(x); }
-template <class T> KOKKOS_INLINE_FUNCTION T floor(T x) { return GEOSPH_KOKKOS_MATH::floor(x); }
-template <class T> KOKKOS_INLINE_FUNCTION T exp(T x) { return GEOSPH_KOKKOS_MATH::exp(x); }
-template <class T> KOKKOS_INLINE_FUNCTION T log10(T x) { return GEOSPH_KOKKOS_MATH::log10(x); }
-template <class T> KOKKOS_INLINE_FUNCTION T atan(T x) { return GEOSPH_KOKKOS_MATH::atan(x); }
-template <class T> KOKKOS_INLINE_FUNCTION T sin(T x) { return GEOSPH_KOKKOS_MATH::sin(x); }
-template <class T> KOKKOS_INLINE_FUNCTION T cos(T x) { return GEOSPH_KOKKOS_MATH::cos(x); }
-template <class T> KOKKOS_INLINE_FUNCTION bool isfinite(T x) { return GEOSPH_KOKKOS_MATH::isfinite(x); }
-template <class T> KOKKOS_INLINE_FUNCTION T min(T a, T b) { return b < a ? b : a; }
-template <class T> KOKKOS_INLINE_FUNCTION T max(T a, T b) { return a < b ? b : a; }
+template <class T>
+KOKKOS_INLINE_FUNCTION T sqrt(T x) {
+  return GEOSPH_KOKKOS_MATH::sqrt(x);
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION T pow(T x, T y) {
+  return GEOSPH_KOKKOS_MATH::pow(x, y);
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION T fabs(T x) {
+  return GEOSPH_KOKKOS_MATH::fabs(x);
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION T floor(T x) {
+  return GEOSPH_KOKKOS_MATH::floor(x);
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION T exp(T x) {
+  return GEOSPH_KOKKOS_MATH::exp(x);
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION T log10(T x) {
+  return GEOSPH_KOKKOS_MATH::log10(x);
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION T atan(T x) {
+  return GEOSPH_KOKKOS_MATH::atan(x);
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION T sin(T x) {
+  return GEOSPH_KOKKOS_MATH::sin(x);
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION T cos(T x) {
+  return GEOSPH_KOKKOS_MATH::cos(x);
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION bool isfinite(T x) {
+  return GEOSPH_KOKKOS_MATH::isfinite(x);
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION T min(T a, T b) {
+  return b < a ? b : a;
+}
+template <class T>
+KOKKOS_INLINE_FUNCTION T max(T a, T b) {
+  return a < b ? b : a;
+}
 
 constexpr double pi = 3.14159265358979323846;
 

@@ -18,7 +18,8 @@ struct GatherScratch {
   // gather may leave the records of particles it never reads the fields of (masked out) unwritten,
   // and they must hold finite values.
   void reserve(std::size_t n, std::size_t capacity, int width, const char* name) {
-    if (records.extent(0) < n * std::size_t(width)) records = ScalarView(std::string(name), capacity * std::size_t(width));
+    if (records.extent(0) < n * std::size_t(width))
+      records = ScalarView(std::string(name), capacity * std::size_t(width));
   }
 };
 

@@ -12,10 +12,10 @@ namespace geosph {
 
 // Weakly-compressible fluid with the Tait equation of state (seed 000).
 struct FluidMaterial {
-  Real rho0;   // reference density
-  Real c0;     // reference speed of sound
-  Real gamma;  // Tait exponent (7 for water)
-  Real B;      // c0^2 rho0 / gamma
+  Real rho0;      // reference density
+  Real c0;        // reference speed of sound
+  Real gamma;     // Tait exponent (7 for water)
+  Real B;         // c0^2 rho0 / gamma
   int gamma_int;  // gamma when it is a whole number (7 for water), else 0: a fast exact power
 };
 
@@ -32,8 +32,9 @@ struct SoilMaterial {
   Real grain_density;   // rho_g: a carrier's solid volume is m / rho_g; 0: not a carrier (a film)
   Real grain_diameter;  // d (drag laws)
   Real permeability;    // k (Darcy drag)
-  Real buoyancy_ratio;  // rho_w / rho_g of the pore water; 0 = dry soil (no buoyancy in wall stress)
-  int fixed;            // 1: a rigid immobile skeleton (its particles never move)
+  Real
+      buoyancy_ratio;  // rho_w / rho_g of the pore water; 0 = dry soil (no buoyancy in wall stress)
+  int fixed;           // 1: a rigid immobile skeleton (its particles never move)
 };
 
 // Soil walls: no-slip (wall velocity in the velocity gradient, no limit on the wall's traction),
@@ -45,11 +46,12 @@ enum class WallSlip : int { NoSlip = 0, FreeSlip = 1, Friction = 2 };
 // Dummy-particle wall (Adami et al. 2012).
 struct WallMaterial {
   WallSlip slip;
-  int fluid;       // fluid material whose equation of state turns wall pressure into wall density; -1 none
-  Real friction;   // Coulomb coefficient for soil (WallSlip::Friction)
-  Real rho_ref;    // the density the wall's mass was set with: its geometric volume is m / rho_ref
-  int motion;      // index into the motion table (boundary/wall_motion.hpp); -1: fixed
-  int sieve;       // 1: stops soil only; the water's passes skip it (and fluid is -1)
+  int fluid;  // fluid material whose equation of state turns wall pressure into wall density; -1
+              // none
+  Real friction;  // Coulomb coefficient for soil (WallSlip::Friction)
+  Real rho_ref;   // the density the wall's mass was set with: its geometric volume is m / rho_ref
+  int motion;     // index into the motion table (boundary/wall_motion.hpp); -1: fixed
+  int sieve;      // 1: stops soil only; the water's passes skip it (and fluid is -1)
 };
 
 static_assert(std::is_trivially_copyable<FluidMaterial>::value, "device struct must be POD");

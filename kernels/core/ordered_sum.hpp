@@ -51,7 +51,8 @@ void ordered_array_sum(const char* name, int n, const Functor& f, const Kokkos::
         for (int i = lo; i < hi; ++i) f(i, s);
       });
   Kokkos::parallel_for(
-      "geosph::ordered_sum::blocks_in_order", Kokkos::RangePolicy<>(0, count), KOKKOS_LAMBDA(int k) {
+      "geosph::ordered_sum::blocks_in_order", Kokkos::RangePolicy<>(0, count),
+      KOKKOS_LAMBDA(int k) {
         double s = 0;
         for (int b = 0; b < blocks; ++b) s += slices(std::size_t(b) * count + k);
         out(k) = s;

@@ -5,7 +5,6 @@
 // run neither stores nor reorders them.
 #pragma once
 #include <Kokkos_Core.hpp>
-
 #include <string>
 #include <type_traits>
 
@@ -18,25 +17,26 @@ enum class Kind : int { Wall = 0, Soil = 1, Fluid = 2 };  // also the storage or
 
 using ScalarView = Kokkos::View<Real*>;
 using IntView = Kokkos::View<int*>;
-template <int D> using VectorView = Kokkos::View<Real* [D]>;
+template <int D>
+using VectorView = Kokkos::View<Real* [D]>;
 // Symmetric tensors, components (xx, yy, zz, xy, xz, yz): see soil/stress.hpp.
 using TensorView = Kokkos::View<Real* [6]>;
 
 template <int D>
 struct Particles {
-  VectorView<D> x;    // position
-  VectorView<D> v;    // velocity (walls: prescribed wall velocity)
-  VectorView<D> a;    // acceleration from the last force evaluation (walls: wall acceleration)
-  VectorView<D> vg;   // walls only: velocity seen by the viscous term (Adami 2012 extrapolation)
-  VectorView<D> x0;   // integrator: position at the start of the step
-  VectorView<D> v0;   // integrator: velocity at the start of the step
-  ScalarView rho0;    // integrator: density at the start of the step
-  ScalarView m;       // mass
-  ScalarView rho;     // density (walls: from the extrapolated pressure)
-  ScalarView drho;    // density rate from the last force evaluation
-  ScalarView p;       // pressure
-  IntView mat;        // index into the material table of the particle's kind
-  IntView kind;       // Kind
+  VectorView<D> x;   // position
+  VectorView<D> v;   // velocity (walls: prescribed wall velocity)
+  VectorView<D> a;   // acceleration from the last force evaluation (walls: wall acceleration)
+  VectorView<D> vg;  // walls only: velocity seen by the viscous term (Adami 2012 extrapolation)
+  VectorView<D> x0;  // integrator: position at the start of the step
+  VectorView<D> v0;  // integrator: velocity at the start of the step
+  ScalarView rho0;   // integrator: density at the start of the step
+  ScalarView m;      // mass
+  ScalarView rho;    // density (walls: from the extrapolated pressure)
+  ScalarView drho;   // density rate from the last force evaluation
+  ScalarView p;      // pressure
+  IntView mat;       // index into the material table of the particle's kind
+  IntView kind;      // Kind
   // soil (and walls, which carry the stress extrapolated from the soil)
   TensorView sigma;   // Cauchy stress, compression negative
   TensorView sigma0;  // integrator: stress at the start of the step
@@ -47,22 +47,23 @@ struct Particles {
   ScalarView vol;     // soil and walls: m / rho, computed by the soil gather's pre-pass (scratch)
   VectorView<D> X;    // reference (initial) position, for displacements
   // soil next to a Coulomb-friction wall, from the last force evaluation (soil/soil_rates.cpp)
-  ScalarView wall_fn;       // the walls' normal acceleration (signed, along wall_n)
-  VectorView<D> wall_n;     // wall normal, from the walls into the soil
-  IntView wall_near;        // nearest friction-wall particle; -1 when none
-  ScalarView friction_load; // the friction's normal load, relaxed over slip (state); < 0: not touching
+  ScalarView wall_fn;    // the walls' normal acceleration (signed, along wall_n)
+  VectorView<D> wall_n;  // wall normal, from the walls into the soil
+  IntView wall_near;     // nearest friction-wall particle; -1 when none
+  ScalarView
+      friction_load;  // the friction's normal load, relaxed over slip (state); < 0: not touching
   // soil and water in one case (coupling/; with [coupling] model = "none" n stays 1, wet 0)
-  ScalarView porosity;      // smoothed porosity n at soil and water particles (state: the EOS uses it)
-  VectorView<D> vg_soil;    // walls: the velocity the soil sees (vg is the water's)
-  ScalarView wet;           // soil: fraction of the carrier's support filled with water, [0, 1]
+  ScalarView porosity;  // smoothed porosity n at soil and water particles (state: the EOS uses it)
+  VectorView<D> vg_soil;  // walls: the velocity the soil sees (vg is the water's)
+  ScalarView wet;         // soil: fraction of the carrier's support filled with water, [0, 1]
   VectorView<D> coupling_force;  // soil and water: the interaction force (N) of the last evaluation
-  ScalarView water_weight;  // soil: sum over water of V_j W, the normalisation of its spread
-  VectorView<D> grad_p;     // water: the pressure gradient its momentum equation used, last evaluation
-  VectorView<D> x_list;     // positions at the last build of the Verlet rows (a restart rebuilds them)
-  int n = 0;          // particles in use
-  int n_wall = 0;     // walls are [0, n_wall), soil [n_wall, n_wall + n_soil), fluid after
+  ScalarView water_weight;       // soil: sum over water of V_j W, the normalisation of its spread
+  VectorView<D> grad_p;  // water: the pressure gradient its momentum equation used, last evaluation
+  VectorView<D> x_list;  // positions at the last build of the Verlet rows (a restart rebuilds them)
+  int n = 0;             // particles in use
+  int n_wall = 0;        // walls are [0, n_wall), soil [n_wall, n_wall + n_soil), fluid after
   int n_soil = 0;
-  bool soil_fields = false;  // the soil fields are allocated
+  bool soil_fields = false;      // the soil fields are allocated
   bool coupling_fields = false;  // the coupling fields are allocated (soil and water in one case)
 
   int capacity() const { return int(m.extent(0)); }
@@ -74,9 +75,13 @@ struct Particles {
   // The one list of fields: f(label, view, io) for every allocated one drives allocation, growth,
   // reordering, snapshots, restart and the XDMF index (io/snapshot.hpp). A new field is one line.
   template <class F>
-  void for_each_field(F&& f) { fields_of(*this, f); }
+  void for_each_field(F&& f) {
+    fields_of(*this, f);
+  }
   template <class F>
-  void for_each_field(F&& f) const { fields_of(*this, f); }
+  void for_each_field(F&& f) const {
+    fields_of(*this, f);
+  }
 
   void allocate(int cap, bool with_soil, bool with_coupling = false) {
     soil_fields = with_soil;

@@ -27,8 +27,10 @@ struct SmoothingKernel {
     k.inv_h = Real(1) / h_;
     const double pi = math::pi;
     double s;
-    if (t == KernelType::CubicSpline) s = (D == 2) ? 10.0 / (7.0 * pi) : 1.0 / pi;
-    else s = (D == 2) ? 7.0 / (4.0 * pi) : 21.0 / (16.0 * pi);
+    if (t == KernelType::CubicSpline)
+      s = (D == 2) ? 10.0 / (7.0 * pi) : 1.0 / pi;
+    else
+      s = (D == 2) ? 7.0 / (4.0 * pi) : 21.0 / (16.0 * pi);
     double hd = 1;
     for (int a = 0; a < D; ++a) hd *= h_;
     k.sigma = Real(s / hd);
@@ -46,7 +48,8 @@ struct SmoothingKernel {
     Real v;
     if constexpr (K == KernelType::CubicSpline) {
       const Real t = Real(2) - q;
-      v = q < Real(1) ? sigma * (Real(1) - Real(1.5) * q * q + Real(0.75) * q * q * q) : sigma * Real(0.25) * t * t * t;
+      v = q < Real(1) ? sigma * (Real(1) - Real(1.5) * q * q + Real(0.75) * q * q * q)
+                      : sigma * Real(0.25) * t * t * t;
     } else {
       const Real t = Real(1) - Real(0.5) * q;
       const Real t2 = t * t;
@@ -64,7 +67,8 @@ struct SmoothingKernel {
     Real v;
     if constexpr (K == KernelType::CubicSpline) {
       const Real t = Real(2) - q;
-      const Real outer = q > Real(0) ? s * Real(-0.75) * t * t / (q > Real(0) ? q : Real(1)) : Real(0);
+      const Real outer =
+          q > Real(0) ? s * Real(-0.75) * t * t / (q > Real(0) ? q : Real(1)) : Real(0);
       v = q < Real(1) ? s * (Real(-3) + Real(2.25) * q) : outer;
     } else {
       // d/dq [(1 - q/2)^4 (2q + 1)] = -5 q (1 - q/2)^3
@@ -76,7 +80,8 @@ struct SmoothingKernel {
 
   // The kernel of this->type.
   KOKKOS_FORCEINLINE_FUNCTION Real W(Real r) const {
-    return type == KernelType::CubicSpline ? W_as<KernelType::CubicSpline>(r) : W_as<KernelType::WendlandC2>(r);
+    return type == KernelType::CubicSpline ? W_as<KernelType::CubicSpline>(r)
+                                           : W_as<KernelType::WendlandC2>(r);
   }
   KOKKOS_FORCEINLINE_FUNCTION Real dWdr_over_r(Real r) const {
     return type == KernelType::CubicSpline ? dWdr_over_r_as<KernelType::CubicSpline>(r)
@@ -89,13 +94,16 @@ struct SmoothingKernel {
 template <int D, KernelType K>
 struct KernelGradientFactor {
   SmoothingKernel<D> kernel;
-  KOKKOS_FORCEINLINE_FUNCTION Real operator()(Real r) const { return kernel.template dWdr_over_r_as<K>(r); }
+  KOKKOS_FORCEINLINE_FUNCTION Real operator()(Real r) const {
+    return kernel.template dWdr_over_r_as<K>(r);
+  }
 };
 
 // Calls f(std::integral_constant<KernelType, t>{}) (host side, where a pass is launched).
 template <class F>
 decltype(auto) with_kernel_type(KernelType t, F&& f) {
-  if (t == KernelType::CubicSpline) return f(std::integral_constant<KernelType, KernelType::CubicSpline>{});
+  if (t == KernelType::CubicSpline)
+    return f(std::integral_constant<KernelType, KernelType::CubicSpline>{});
   return f(std::integral_constant<KernelType, KernelType::WendlandC2>{});
 }
 

@@ -7,7 +7,8 @@
 
 // Loops over the D components: unrolled before vectorisation, so a SIMD loop over pairs holds
 // no inner loops.
-// (not under nvcc or hipcc, whose front ends warn on GCC pragmas; device compilers unroll these anyway)
+// (not under nvcc or hipcc, whose front ends warn on GCC pragmas; device compilers unroll these
+// anyway)
 #if defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && !defined(__HIPCC__)
 #define GEOSPH_UNROLL _Pragma("GCC unroll 8")
 #else
@@ -40,16 +41,30 @@ struct Vec {
   }
 };
 
-template <int D> KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator+(Vec<D> a, const Vec<D>& b) { return a += b; }
-template <int D> KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator-(Vec<D> a, const Vec<D>& b) { return a -= b; }
-template <int D> KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator-(const Vec<D>& a) { return Vec<D>::zero() - a; }
-template <int D> KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator*(Real s, Vec<D> a) {
+template <int D>
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator+(Vec<D> a, const Vec<D>& b) {
+  return a += b;
+}
+template <int D>
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator-(Vec<D> a, const Vec<D>& b) {
+  return a -= b;
+}
+template <int D>
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator-(const Vec<D>& a) {
+  return Vec<D>::zero() - a;
+}
+template <int D>
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator*(Real s, Vec<D> a) {
   GEOSPH_UNROLL
   for (int k = 0; k < D; ++k) a.c[k] *= s;
   return a;
 }
-template <int D> KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator*(Vec<D> a, Real s) { return s * a; }
-template <int D> KOKKOS_FORCEINLINE_FUNCTION Real dot(const Vec<D>& a, const Vec<D>& b) {
+template <int D>
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> operator*(Vec<D> a, Real s) {
+  return s * a;
+}
+template <int D>
+KOKKOS_FORCEINLINE_FUNCTION Real dot(const Vec<D>& a, const Vec<D>& b) {
   Real s = 0;
   GEOSPH_UNROLL
   for (int k = 0; k < D; ++k) s += a.c[k] * b.c[k];
@@ -60,13 +75,15 @@ static_assert(std::is_trivially_copyable<Vec<2>>::value, "Vec must be trivially 
 static_assert(std::is_trivially_copyable<Vec<3>>::value, "Vec must be trivially copyable");
 
 // Row i of a View<Real*[D]> as a Vec, and back.
-template <int D, class V> KOKKOS_FORCEINLINE_FUNCTION Vec<D> load(const V& view, int i) {
+template <int D, class V>
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> load(const V& view, int i) {
   Vec<D> r;
   GEOSPH_UNROLL
   for (int a = 0; a < D; ++a) r.c[a] = view(i, a);
   return r;
 }
-template <int D, class V> KOKKOS_FORCEINLINE_FUNCTION void store(const V& view, int i, const Vec<D>& r) {
+template <int D, class V>
+KOKKOS_FORCEINLINE_FUNCTION void store(const V& view, int i, const Vec<D>& r) {
   GEOSPH_UNROLL
   for (int a = 0; a < D; ++a) view(i, a) = r.c[a];
 }

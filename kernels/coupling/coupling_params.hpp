@@ -14,16 +14,17 @@ enum class DragStepping : int { Auto = 0, Explicit = 1, Implicit = 2 };
 template <int D>
 struct CouplingParams {
   SmoothingKernel<D> porosity_kernel;  // h_n = h_ratio x the SPH h: the porosity field
-  SmoothingKernel<D> kernel;           // the SPH h: interpolation at carriers and spreading to water
-  Vec<D> gravity;              // (seed003_eq8's hydrostatic buoyancy)
+  SmoothingKernel<D> kernel;  // the SPH h: interpolation at carriers and spreading to water
+  Vec<D> gravity;             // (seed003_eq8's hydrostatic buoyancy)
   InteractionModel model = InteractionModel::Mixture;
   DragModel drag = DragModel::Ergun;
   DragStepping stepping = DragStepping::Auto;
-  bool corrected_gradient = false;  // grad p at carriers: kernel-corrected, else the water's operator
+  bool corrected_gradient =
+      false;  // grad p at carriers: kernel-corrected, else the water's operator
   Real min_porosity = Real(0.2);
-  Real mu = Real(1e-3);        // pore water's dynamic viscosity
-  Real rho_w = Real(1000);     // pore water's reference density
-  Real dt = 0;                 // the step being taken (point-implicit drag); 0 at start
+  Real mu = Real(1e-3);     // pore water's dynamic viscosity
+  Real rho_w = Real(1000);  // pore water's reference density
+  Real dt = 0;              // the step being taken (point-implicit drag); 0 at start
 };
 
 static_assert(std::is_trivially_copyable<CouplingParams<2>>::value, "device struct must be POD");

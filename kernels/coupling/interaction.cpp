@@ -24,35 +24,36 @@ struct CarrierInteraction {
     Vec<D> U = Vec<D>::zero(), U0 = Vec<D>::zero(), A = Vec<D>::zero();
     Vec<D> Gp = Vec<D>::zero(), Gv = Vec<D>::zero(), Gw = Vec<D>::zero();
     Real M[D][D] = {};
-    grid.template for_each_neighbour<true>(x_a, a, [&](int j, const Vec<D>& r_aj, Real r) GEOSPH_INLINE_LAMBDA {
-      const int kind_j = P.kind(j);
-      if (kind_j == int(Kind::Soil)) return;
-      Real V;
-      const Real W = cp.kernel.W(r);
-      if (kind_j == int(Kind::Fluid)) {
-        V = P.m(j) / P.rho(j);
-        const Real VW = V * W;
-        S += VW;
-        U += VW * load<D>(P.v, j);
-        U0 += VW * load<D>(P.v0, j);
-        A += VW * load<D>(P.a, j);
-        Gw += VW * load<D>(P.grad_p, j);
-        if (!cp.corrected_gradient) return;
-      } else {
-        if (!cp.corrected_gradient) return;
-        const WallMaterial wm = walls(P.mat(j));
-        if (wm.fluid < 0) return;
-        V = P.m(j) / wm.rho_ref;
-      }
-      const Real p_j = P.p(j);
-      const Vec<D> gradW = cp.kernel.dWdr_over_r(r) * r_aj;
-      SW += V * W;
-      SP += V * W * p_j;
-      Gp += (V * p_j) * gradW;
-      Gv += V * gradW;
-      for (int k = 0; k < D; ++k)
-        for (int l = 0; l < D; ++l) M[k][l] -= V * r_aj[k] * gradW[l];
-    });
+    grid.template for_each_neighbour<true>(
+        x_a, a, [&](int j, const Vec<D>& r_aj, Real r) GEOSPH_INLINE_LAMBDA {
+          const int kind_j = P.kind(j);
+          if (kind_j == int(Kind::Soil)) return;
+          Real V;
+          const Real W = cp.kernel.W(r);
+          if (kind_j == int(Kind::Fluid)) {
+            V = P.m(j) / P.rho(j);
+            const Real VW = V * W;
+            S += VW;
+            U += VW * load<D>(P.v, j);
+            U0 += VW * load<D>(P.v0, j);
+            A += VW * load<D>(P.a, j);
+            Gw += VW * load<D>(P.grad_p, j);
+            if (!cp.corrected_gradient) return;
+          } else {
+            if (!cp.corrected_gradient) return;
+            const WallMaterial wm = walls(P.mat(j));
+            if (wm.fluid < 0) return;
+            V = P.m(j) / wm.rho_ref;
+          }
+          const Real p_j = P.p(j);
+          const Vec<D> gradW = cp.kernel.dWdr_over_r(r) * r_aj;
+          SW += V * W;
+          SP += V * W * p_j;
+          Gp += (V * p_j) * gradW;
+          Gv += V * gradW;
+          for (int k = 0; k < D; ++k)
+            for (int l = 0; l < D; ++l) M[k][l] -= V * r_aj[k] * gradW[l];
+        });
     const bool fixed = s.fixed != 0;
     if (!(S > Real(0))) {
       store<D>(P.coupling_force, a, Vec<D>::zero());
@@ -83,7 +84,8 @@ struct CarrierInteraction {
     const Vec<D> v_a = load<D>(P.v, a);
     const Vec<D> du_now = inv_S * U - v_a;
     const Vec<D> buoyancy = (-wet * Vs) * gradp;
-    const DragInputs q{n, math::sqrt(dot(du_now, du_now)), cp.mu, cp.rho_w, s.grain_diameter, s.permeability};
+    const DragInputs q{
+        n, math::sqrt(dot(du_now, du_now)), cp.mu, cp.rho_w, s.grain_diameter, s.permeability};
     Real K = wet * drag_coefficient(cp.drag, q) * V;  // N per m/s of slip
     if (cp.model == InteractionModel::Seed003Eq8) K /= n;
     Vec<D> du = du_now;
@@ -114,12 +116,13 @@ struct WaterInteraction {
   KOKKOS_INLINE_FUNCTION void operator()(int i) const {
     const Vec<D> x_i = load<D>(P.x, i);
     Vec<D> f = Vec<D>::zero();  // sum_a F_a W_ia / S_a (times V_i: the force)
-    grid.template for_each_neighbour<true, true>(x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
-      if (P.kind(j) != int(Kind::Soil)) return;
-      const Real S = P.water_weight(j);
-      if (!(S > Real(0))) return;
-      f -= (cp.kernel.W(r) / S) * load<D>(P.coupling_force, j);
-    });
+    grid.template for_each_neighbour<true, true>(
+        x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
+          if (P.kind(j) != int(Kind::Soil)) return;
+          const Real S = P.water_weight(j);
+          if (!(S > Real(0))) return;
+          f -= (cp.kernel.W(r) / S) * load<D>(P.coupling_force, j);
+        });
     const Real V_i = P.m(i) / P.rho(i);
     store<D>(P.coupling_force, i, V_i * f);
     store<D>(P.a, i, load<D>(P.a, i) + (V_i / P.m(i)) * f);
@@ -127,16 +130,19 @@ struct WaterInteraction {
 };
 
 template <int D>
-void compute_interaction(const Particles<D>& P, const CellGrid<D>& grid, const CellGrid<D>& solid_grid,
-                         const SoilTable& soils, const WallTable& walls, const CouplingParams<D>& cp) {
+void compute_interaction(const Particles<D>& P, const CellGrid<D>& grid,
+                         const CellGrid<D>& solid_grid, const SoilTable& soils,
+                         const WallTable& walls, const CouplingParams<D>& cp) {
   if (P.soil_end() > P.soil_begin())
-    Kokkos::parallel_for("geosph::coupling::carriers",
-                         Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.soil_begin(), P.soil_end()),
-                         CarrierInteraction<D>{P, grid, soils, walls, cp});
+    Kokkos::parallel_for(
+        "geosph::coupling::carriers",
+        Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.soil_begin(), P.soil_end()),
+        CarrierInteraction<D>{P, grid, soils, walls, cp});
   if (P.fluid_end() > P.fluid_begin())
-    Kokkos::parallel_for("geosph::coupling::water",
-                         Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.fluid_begin(), P.fluid_end()),
-                         WaterInteraction<D>{P, solid_grid, cp});
+    Kokkos::parallel_for(
+        "geosph::coupling::water",
+        Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.fluid_begin(), P.fluid_end()),
+        WaterInteraction<D>{P, solid_grid, cp});
 }
 
 template <int D>
@@ -144,7 +150,8 @@ void add_held_coupling_force(const Particles<D>& P, const SoilTable& soils) {
   if (P.soil_end() <= P.soil_begin()) return;
   const Particles<D> Q = P;
   Kokkos::parallel_for(
-      "geosph::coupling::held_force", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()), KOKKOS_LAMBDA(int a) {
+      "geosph::coupling::held_force", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
+      KOKKOS_LAMBDA(int a) {
         if (soils(Q.mat(a)).fixed) {
           store<D>(Q.a, a, Vec<D>::zero());
           return;
@@ -155,9 +162,9 @@ void add_held_coupling_force(const Particles<D>& P, const SoilTable& soils) {
 
 template void add_held_coupling_force<2>(const Particles<2>&, const SoilTable&);
 template void add_held_coupling_force<3>(const Particles<3>&, const SoilTable&);
-template void compute_interaction<2>(const Particles<2>&, const CellGrid<2>&, const CellGrid<2>&, const SoilTable&, const WallTable&,
-                                     const CouplingParams<2>&);
-template void compute_interaction<3>(const Particles<3>&, const CellGrid<3>&, const CellGrid<3>&, const SoilTable&, const WallTable&,
-                                     const CouplingParams<3>&);
+template void compute_interaction<2>(const Particles<2>&, const CellGrid<2>&, const CellGrid<2>&,
+                                     const SoilTable&, const WallTable&, const CouplingParams<2>&);
+template void compute_interaction<3>(const Particles<3>&, const CellGrid<3>&, const CellGrid<3>&,
+                                     const SoilTable&, const WallTable&, const CouplingParams<3>&);
 
 }  // namespace geosph

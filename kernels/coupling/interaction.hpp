@@ -32,8 +32,9 @@
 namespace geosph {
 
 template <int D>
-void compute_interaction(const Particles<D>& P, const CellGrid<D>& grid, const CellGrid<D>& solid_grid,
-                         const SoilTable& soils, const WallTable& walls, const CouplingParams<D>& cp);
+void compute_interaction(const Particles<D>& P, const CellGrid<D>& grid,
+                         const CellGrid<D>& solid_grid, const SoilTable& soils,
+                         const WallTable& walls, const CouplingParams<D>& cp);
 
 // Multi-rate stepping: in the soil's sub-steps the carriers' coupling force is held at what the
 // outer step computed (the water feels its opposite over the whole outer step, so the impulses

@@ -28,28 +28,31 @@ struct Porosity {
     } else {
       water = W0 * P.m(i) / P.rho(i);
     }
-    grid.template for_each_neighbour<true, true>(x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
-      const int kind_j = P.kind(j);
-      const Real W = cp.porosity_kernel.W(r);
-      if (kind_j == int(Kind::Wall)) {
-        const WallMaterial wm = walls(P.mat(j));
-        if (!wm.sieve) walls_in += W * P.m(j) / wm.rho_ref;  // a sieve is pore space for the water
-        return;
-      }
-      if (kind_j == int(Kind::Soil)) {
-        const Real rg = soils(P.mat(j)).grain_density;  // 0: a film, no grains
-        if (rg > Real(0)) solid += W * P.m(j) / rg;
-        soil_fill += W * P.m(j) / P.rho(j);
-      } else if (soil_i) {
-        water += W * P.m(j) / P.rho(j);
-      }
-    });
+    grid.template for_each_neighbour<true, true>(
+        x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
+          const int kind_j = P.kind(j);
+          const Real W = cp.porosity_kernel.W(r);
+          if (kind_j == int(Kind::Wall)) {
+            const WallMaterial wm = walls(P.mat(j));
+            if (!wm.sieve)
+              walls_in += W * P.m(j) / wm.rho_ref;  // a sieve is pore space for the water
+            return;
+          }
+          if (kind_j == int(Kind::Soil)) {
+            const Real rg = soils(P.mat(j)).grain_density;  // 0: a film, no grains
+            if (rg > Real(0)) solid += W * P.m(j) / rg;
+            soil_fill += W * P.m(j) / P.rho(j);
+          } else if (soil_i) {
+            water += W * P.m(j) / P.rho(j);
+          }
+        });
     // the part of the support that is neither wall nor air: soil or water fill it
     const Real open = math::max(Real(1) - walls_in, Real(0.25));
     if (!soil_i && solid > Real(0) && soil_fill < open)  // near a soil surface: is it under water?
-      water_grid.template for_each_neighbour<true, true>(x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
-        if (P.kind(j) == int(Kind::Fluid)) water += cp.porosity_kernel.W(r) * P.m(j) / P.rho(j);
-      });
+      water_grid.template for_each_neighbour<true, true>(
+          x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
+            if (P.kind(j) == int(Kind::Fluid)) water += cp.porosity_kernel.W(r) * P.m(j) / P.rho(j);
+          });
     const Real filled = math::min(open, math::max(soil_fill, water));
     const Real n = math::min(math::max(Real(1) - solid / filled, cp.min_porosity), Real(1));
     if (soil_i) {
@@ -84,7 +87,8 @@ void fill_pores_with_water(const Particles<D>& P, Real volume) {
   if (P.fluid_end() <= P.fluid_begin()) return;
   auto rho = P.rho, m = P.m, n = P.porosity;
   Kokkos::parallel_for(
-      "geosph::coupling::fill_pores", Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()), KOKKOS_LAMBDA(int i) {
+      "geosph::coupling::fill_pores", Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()),
+      KOKKOS_LAMBDA(int i) {
         if (!(n(i) < Real(1))) return;
         m(i) = n(i) * rho(i) * volume;
         rho(i) *= n(i);
@@ -93,9 +97,11 @@ void fill_pores_with_water(const Particles<D>& P, Real volume) {
 
 template void fill_pores_with_water<2>(const Particles<2>&, Real);
 template void fill_pores_with_water<3>(const Particles<3>&, Real);
-template void compute_porosity<2>(const Particles<2>&, const CellGrid<2>&, const CellGrid<2>&, const SoilTable&, const FluidTable&,
-                                  const WallTable&, const CouplingParams<2>&, bool);
-template void compute_porosity<3>(const Particles<3>&, const CellGrid<3>&, const CellGrid<3>&, const SoilTable&, const FluidTable&,
-                                  const WallTable&, const CouplingParams<3>&, bool);
+template void compute_porosity<2>(const Particles<2>&, const CellGrid<2>&, const CellGrid<2>&,
+                                  const SoilTable&, const FluidTable&, const WallTable&,
+                                  const CouplingParams<2>&, bool);
+template void compute_porosity<3>(const Particles<3>&, const CellGrid<3>&, const CellGrid<3>&,
+                                  const SoilTable&, const FluidTable&, const WallTable&,
+                                  const CouplingParams<3>&, bool);
 
 }  // namespace geosph

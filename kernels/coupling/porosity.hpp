@@ -16,11 +16,11 @@
 // soil's own arrangement: a fill measured against the carriers' kernel sum alone (clamped at 1)
 // made the buoyancy of a carrier in a locally dense patch smaller, which sank it further, and a
 // submerged column went unstable (README, saturated soil); F = open there keeps it as it was.
-// wet_only: only the soil's `wet` (a restart's wall extrapolation: porosity and pressure are state).
-// The soil gathers over `grid` (every particle); the water over `solid_grid`, the same cells
-// holding walls and soil only (storage order puts them first), and only where soil is in reach
-// but does not fill the open support (near a soil surface) scans `grid` again for the water's own
-// sum: water far from the soil then scans empty cells once, and the sums keep a fixed order.
+// wet_only: only the soil's `wet` (a restart's wall extrapolation: porosity and pressure are
+// state). The soil gathers over `grid` (every particle); the water over `solid_grid`, the same
+// cells holding walls and soil only (storage order puts them first), and only where soil is in
+// reach but does not fill the open support (near a soil surface) scans `grid` again for the water's
+// own sum: water far from the soil then scans empty cells once, and the sums keep a fixed order.
 #pragma once
 #include "core/materials.hpp"
 #include "core/particles.hpp"
@@ -31,9 +31,8 @@ namespace geosph {
 
 template <int D>
 void compute_porosity(const Particles<D>& P, const CellGrid<D>& grid, const CellGrid<D>& solid_grid,
-                      const SoilTable& soils,
-                      const FluidTable& fluids, const WallTable& walls, const CouplingParams<D>& cp,
-                      bool wet_only = false);
+                      const SoilTable& soils, const FluidTable& fluids, const WallTable& walls,
+                      const CouplingParams<D>& cp, bool wet_only = false);
 
 // Fresh start: water placed in the soil fills its pores, rho~ = n rho_w(p) and m = rho~ volume, so
 // the volume a particle stands for, m / rho~, is the lattice's dp^D at every depth (a mass from the

@@ -15,7 +15,8 @@ template <int D>
 struct WallLoads : ArraySum {
   Grains<D> G;
   DemParams p;
-  WallLoads(const Grains<D>& g, const DemParams& q) : ArraySum{unsigned(3 * q.n_walls)}, G(g), p(q) {}
+  WallLoads(const Grains<D>& g, const DemParams& q)
+      : ArraySum{unsigned(3 * q.n_walls)}, G(g), p(q) {}
   KOKKOS_INLINE_FUNCTION void operator()(int i, double* s) const {
     const Vec3 xi = load3<D>(G.x, i);
     const Real ri = G.radius(i);
@@ -81,7 +82,8 @@ void control_walls(const Grains<D>& G, DemParams& p, double t_d, double dt_d) {
             } else if (mode == BoxControl::Stress) {
               // follow the grains it touches (their stiffness-weighted speed along the normal),
               // plus a proportional correction of the force error
-              const Real F = Real(load(3 * k)), K = Real(load(3 * k + 1)), KV = Real(load(3 * k + 2));
+              const Real F = Real(load(3 * k)), K = Real(load(3 * k + 1)),
+                         KV = Real(load(3 * k + 2));
               speed = K > 0 ? (KV + b.gain * (b.stress[a] * area - F) / dt) / K : b.max_speed;
               speed = math::max(-b.max_speed, math::min(b.max_speed, speed));
             }

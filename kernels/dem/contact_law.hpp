@@ -18,22 +18,25 @@ struct ContactLaw {
   NormalModel normal = NormalModel::Hertz;
   TangentialModel tangential = TangentialModel::Spring;
   RollingModel rolling = RollingModel::None;
-  Real E_star = 0;   // Hertz: 1/E* = sum (1 - nu^2) / E
-  Real G_star = 0;   // Mindlin: 1/G* = sum 2 (2 - nu)(1 + nu) / E
-  Real kn = 0;       // linear normal spring (N/m)
+  Real E_star = 0;  // Hertz: 1/E* = sum (1 - nu^2) / E
+  Real G_star = 0;  // Mindlin: 1/G* = sum 2 (2 - nu)(1 + nu) / E
+  Real kn = 0;      // linear normal spring (N/m)
   // Damping ratios from the restitution coefficient (normal, tangential): the dashpot is
   // 2 sqrt(5/6) beta sqrt(S m*) for Hertz (S the tangent stiffness; Tsuji et al. 1992, exact for
   // Hertz as Antypov & Elliott 2011 show) and 2 beta sqrt(k m*) for linear springs.
   Real beta_n = 0, beta_t = 0;
-  Real kt_over_S = 0;       // tangential over normal tangent stiffness: 4 G*/E* (Mindlin), kt/kn (linear)
-  Real sqrt_kt_over_S = 0;  // its square root (the tangential dashpot from the normal one's sqrt(S m))
-  Real mu = 0;       // Coulomb friction coefficient
-  Real mu_r = 0;     // rolling friction: the moment is capped at mu_r R* F_n (dimensionless)
-  Real eta_r = 0;    // EPSD viscous damping ratio
-  int clip = 0;      // 1: the normal force never pulls (F_n >= 0)
+  Real kt_over_S =
+      0;  // tangential over normal tangent stiffness: 4 G*/E* (Mindlin), kt/kn (linear)
+  Real sqrt_kt_over_S =
+      0;           // its square root (the tangential dashpot from the normal one's sqrt(S m))
+  Real mu = 0;     // Coulomb friction coefficient
+  Real mu_r = 0;   // rolling friction: the moment is capped at mu_r R* F_n (dimensionless)
+  Real eta_r = 0;  // EPSD viscous damping ratio
+  int clip = 0;    // 1: the normal force never pulls (F_n >= 0)
 };
 
-static_assert(std::is_trivially_copyable<ContactLaw>::value, "ContactLaw must be trivially copyable");
+static_assert(std::is_trivially_copyable<ContactLaw>::value,
+              "ContactLaw must be trivially copyable");
 
 // A plane wall of the grains: a point on it (state: it moves with velocity u, prescribed or set
 // by a servo), its unit normal into the grains. Its law with grain material m is
@@ -56,10 +59,11 @@ struct BoxControl {
   Real strain_rate[3] = {0, 0, 0};  // 1/s, positive shortens the axis
   int shear_axis = -1;
   Real shear_rate = 0, shear_start = 0;
-  int lateral_held = 0;  // 1: from shear_start the other axes are held (one-dimensional compression)
-  Real gain = 0.5;       // fraction of the force error the servo removes in a step
-  Real max_speed = 0;    // cap on a servo wall's speed (m/s)
-  Real depth = 1;        // 2D: out-of-plane thickness of the disks (m)
+  int lateral_held =
+      0;               // 1: from shear_start the other axes are held (one-dimensional compression)
+  Real gain = 0.5;     // fraction of the force error the servo removes in a step
+  Real max_speed = 0;  // cap on a servo wall's speed (m/s)
+  Real depth = 1;      // 2D: out-of-plane thickness of the disks (m)
 };
 
 static_assert(std::is_trivially_copyable<WallPlane>::value, "WallPlane must be trivially copyable");

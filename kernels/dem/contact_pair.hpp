@@ -26,10 +26,11 @@ struct PairForces {
 // R, m: effective radius and mass of the pair; Ia, Ib: the bodies' moments of inertia about their
 // contact points (the rolling inertia is their harmonic sum; Ib = 0 for a wall). xi and Mr: the
 // contact's tangential displacement and rolling moment, updated in place.
-KOKKOS_FORCEINLINE_FUNCTION PairForces contact_pair(const ContactLaw& law, const Vec3& n, Real delta,
-                                               Real la, Real lb, Real R, Real m, Real Ia, Real Ib,
-                                               const PairBody& a, const PairBody& b, Vec3& xi,
-                                               Vec3& Mr, Real dt) {
+KOKKOS_FORCEINLINE_FUNCTION PairForces contact_pair(const ContactLaw& law, const Vec3& n,
+                                                    Real delta, Real la, Real lb, Real R, Real m,
+                                                    Real Ia, Real Ib, const PairBody& a,
+                                                    const PairBody& b, Vec3& xi, Vec3& Mr,
+                                                    Real dt) {
   const Vec3 v_ab = a.v - b.v + cross(a.w, la * n) + cross(b.w, lb * n);
   const Real vn = dot(v_ab, n);
   const Vec3 vt = v_ab - vn * n;

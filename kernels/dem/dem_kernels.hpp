@@ -1,6 +1,7 @@
 // Launchers of the grain kernels (dem/*.cpp, instantiated for 2D and 3D). One step, velocity
 // Verlet with rotation (as LIGGGHTS's nve/sphere):
-//   kick_drift:  v += dt/2 F/m, w += dt/2 T/I, x += dt v, wrapped on periodic axes (returns the largest move since the
+//   kick_drift:  v += dt/2 F/m, w += dt/2 T/I, x += dt v, wrapped on periodic axes (returns the
+//   largest move since the
 //                neighbour table was built, squared; grains gone bad make it `bad_move`)
 //   [build_grain_table when a grain moved more than half the skin]
 //   grain_forces: contacts with grains and walls, gravity, local damping -> f, tq
@@ -48,13 +49,13 @@ int first_bad_grain(const Grains<D>& G, const DemParams& p);
 
 // Probes (reductions over the grains).
 struct GrainTotals {
-  double kinetic = 0;      // translational, sum 1/2 m v^2
-  double rotational = 0;   // sum 1/2 I w^2
-  double contacts = 0;     // grain-grain pairs in contact
+  double kinetic = 0;     // translational, sum 1/2 m v^2
+  double rotational = 0;  // sum 1/2 I w^2
+  double contacts = 0;    // grain-grain pairs in contact
   double wall_contacts = 0;
-  double no_contact = 0;   // grains touching nothing (walls count), and touching one thing:
-  double one_contact = 0;  //   the rattlers of the mechanical coordination number
-  double net_force = 0;    // sum over grains of |f| (contacts, walls and gravity)
+  double no_contact = 0;     // grains touching nothing (walls count), and touching one thing:
+  double one_contact = 0;    //   the rattlers of the mechanical coordination number
+  double net_force = 0;      // sum over grains of |f| (contacts, walls and gravity)
   double contact_force = 0;  // sum over grain contacts of the elastic normal force, walls included
 };
 template <int D>

@@ -51,9 +51,9 @@ struct ContactPairs {
       const Vec3 n = (Real(1) / dist) * d;
       const PairBody bj{load3<D>(G.v, j), load_spin<D>(G.w, j)};
       const Real mj = G.m(j), Ij = G.inertia(j) + mj * rj * rj;
-      const PairForces c = contact_pair(law, n, delta, ri - Real(0.5) * delta, rj - Real(0.5) * delta,
-                                        ri * rj / reach, mi * mj / (mi + mj), Ii, Ij, bi, bj,
-                                        xi_h, Mr_h, dt);
+      const PairForces c =
+          contact_pair(law, n, delta, ri - Real(0.5) * delta, rj - Real(0.5) * delta,
+                       ri * rj / reach, mi * mj / (mi + mj), Ii, Ij, bi, bj, xi_h, Mr_h, dt);
       store3<D>(G.hist_t, i, xi_h, s * D);
       if (rolls) store_spin<D>(G.hist_r, i, Mr_h, s * W);
       store3<D>(G.pair_f, pe, c.F_a);
@@ -106,8 +106,8 @@ struct GrainSums {
       const Real delta = ri - gap;
       const PairBody bw{vec3(w.u[0], w.u[1], w.u[2]), Vec3::zero()};
       const ContactLaw& law = p.wall_laws(k * p.materials + G.mat(i));
-      const PairForces c = contact_pair(law, (Real(-1)) * nw, delta, ri - delta, Real(0), ri, mi, Ii,
-                                        Real(0), bi, bw, xi_h, Mr_h, dt);
+      const PairForces c = contact_pair(law, (Real(-1)) * nw, delta, ri - delta, Real(0), ri, mi,
+                                        Ii, Real(0), bi, bw, xi_h, Mr_h, dt);
       store3<D>(G.wall_t, i, xi_h, k * D);
       store_spin<D>(G.wall_r, i, Mr_h, k * W);
       F += c.F_a;
@@ -115,8 +115,14 @@ struct GrainSums {
     }
     if (p.local_damping > Real(0)) {  // Cundall: each component opposes its velocity
       for (int a = 0; a < 3; ++a) {
-        F[a] -= p.local_damping * math::fabs(F[a]) * (bi.v[a] > 0 ? Real(1) : bi.v[a] < 0 ? Real(-1) : Real(0));
-        T[a] -= p.local_damping * math::fabs(T[a]) * (bi.w[a] > 0 ? Real(1) : bi.w[a] < 0 ? Real(-1) : Real(0));
+        F[a] -= p.local_damping * math::fabs(F[a]) *
+                (bi.v[a] > 0   ? Real(1)
+                 : bi.v[a] < 0 ? Real(-1)
+                               : Real(0));
+        T[a] -= p.local_damping * math::fabs(T[a]) *
+                (bi.w[a] > 0   ? Real(1)
+                 : bi.w[a] < 0 ? Real(-1)
+                               : Real(0));
       }
     }
     store3<D>(G.f, i, F);
@@ -131,7 +137,8 @@ void grain_forces(const Grains<D>& G, const DemParams& p, double dt) {
   if (G.n == 0) return;
   Kokkos::parallel_for("geosph::dem::contact_pairs", Kokkos::RangePolicy<>(0, G.n),
                        ContactPairs<D>{G, p, Real(dt)});
-  Kokkos::parallel_for("geosph::dem::grain_sums", Kokkos::RangePolicy<>(0, G.n), GrainSums<D>{G, p, Real(dt)});
+  Kokkos::parallel_for("geosph::dem::grain_sums", Kokkos::RangePolicy<>(0, G.n),
+                       GrainSums<D>{G, p, Real(dt)});
 }
 
 // The slot of partner id `id` in grain j's row between slots [begin, end) (ids ascending), -1 if
@@ -142,8 +149,10 @@ KOKKOS_INLINE_FUNCTION int find_partner(const Grains<D>& G, int j, int begin, in
   while (lo <= hi) {
     const int mid = (lo + hi) / 2, q = G.nbr_id(j, mid);
     if (q == id) return mid;
-    if (q < id) lo = mid + 1;
-    else hi = mid - 1;
+    if (q < id)
+      lo = mid + 1;
+    else
+      hi = mid - 1;
   }
   return -1;
 }
@@ -159,7 +168,8 @@ int link_partner_slots(Grains<D>& G) {
         while (s < nn && Gc.nbr_id(i, s) < idi) ++s;
         Gc.first_upper(i) = s;
       });
-  if (int(G.pair_start.extent(0)) < G.n + 1) G.pair_start = Kokkos::View<int*>("geosph::dem::pair_start", G.capacity() + 1);
+  if (int(G.pair_start.extent(0)) < G.n + 1)
+    G.pair_start = Kokkos::View<int*>("geosph::dem::pair_start", G.capacity() + 1);
   const auto start = G.pair_start;
   const int n = G.n;
   int total = 0;
@@ -173,8 +183,8 @@ int link_partner_slots(Grains<D>& G) {
   if (int(G.pair_f.extent(0)) < total) {  // grows on a rebuild, with room to spare
     const int cap = total + total / 4 + 16;
     G.pair_f = Kokkos::View<Real* [D]>("geosph::dem::pair_f", cap);
-    G.pair_ta = Kokkos::View<Real* [Grains<D>::W]>("geosph::dem::pair_ta", cap);
-    G.pair_tb = Kokkos::View<Real* [Grains<D>::W]>("geosph::dem::pair_tb", cap);
+    G.pair_ta = Kokkos::View<Real * [Grains<D>::W]>("geosph::dem::pair_ta", cap);
+    G.pair_tb = Kokkos::View<Real * [Grains<D>::W]>("geosph::dem::pair_tb", cap);
   }
   int unpaired = n;
   Kokkos::parallel_reduce(
@@ -189,7 +199,8 @@ int link_partner_slots(Grains<D>& G) {
         }
         for (int s = 0; s < up; ++s) {
           const int j = Gc.nbr(i, s);
-          const int found = find_partner(Gc, j, Gc.first_upper(j), Gc.nn(j), idi);  // j's upper partners
+          const int found =
+              find_partner(Gc, j, Gc.first_upper(j), Gc.nn(j), idi);  // j's upper partners
           // a one-sided pair (j's row lacks i) would read another pair's force: flag it
           if (found < 0 && i < first) first = i;
           Gc.pair_of(i, s) = found < 0 ? start(j) : start(j) + (found - Gc.first_upper(j));

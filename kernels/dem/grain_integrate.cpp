@@ -37,8 +37,10 @@ Real kick_drift(const Grains<D>& G, const DemParams& p, double dt_d) {
           G.v(i, a) = v;
           Real x = G.x(i, a) + dt * v;
           if (p.periodic[a]) {
-            if (x < p.lo[a]) x += p.length[a];
-            else if (x >= p.lo[a] + p.length[a]) x -= p.length[a];
+            if (x < p.lo[a])
+              x += p.length[a];
+            else if (x >= p.lo[a] + p.length[a])
+              x -= p.length[a];
           }
           G.x(i, a) = x;
           d[a] = x - G.x_ref(i, a);

@@ -76,7 +76,8 @@ struct TensorsFunctor : ArraySum {
   KOKKOS_INLINE_FUNCTION void operator()(int i, double* s) const {
     const Vec3 xi = load3<D>(G.x, i);
     const Real ri = G.radius(i);
-    s[13] += D == 3 ? 4.0 / 3.0 * 3.14159265358979323846 * ri * ri * ri : 3.14159265358979323846 * ri * ri;
+    s[13] += D == 3 ? 4.0 / 3.0 * 3.14159265358979323846 * ri * ri * ri
+                    : 3.14159265358979323846 * ri * ri;
     const int up = G.first_upper(i);
     for (int k = up; k < G.nn(i); ++k) {  // each grain pair once: branch a -> b times F on a
       const int j = G.nbr(i, k);

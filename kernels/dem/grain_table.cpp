@@ -62,8 +62,10 @@ int build_grain_table(Grains<D>& G, CellGrid<D>& grid, GrainTableScratch& old, R
           const int idj = Gc.nbr_id(i, s);
           while (k < old_n && O.nbr_id(i, k) < idj) ++k;
           const bool kept = k < old_n && O.nbr_id(i, k) == idj;
-          for (int a = 0; a < D; ++a) Gc.hist_t(i, s * D + a) = kept ? O.hist_t(i, k * D + a) : Real(0);
-          for (int a = 0; a < W; ++a) Gc.hist_r(i, s * W + a) = kept ? O.hist_r(i, k * W + a) : Real(0);
+          for (int a = 0; a < D; ++a)
+            Gc.hist_t(i, s * D + a) = kept ? O.hist_t(i, k * D + a) : Real(0);
+          for (int a = 0; a < W; ++a)
+            Gc.hist_r(i, s * W + a) = kept ? O.hist_r(i, k * W + a) : Real(0);
         }
         for (int a = 0; a < D; ++a) Gc.x_ref(i, a) = Gc.x(i, a);
         if (count > worst) worst = count;

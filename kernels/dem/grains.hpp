@@ -9,7 +9,6 @@
 // Analytic walls keep their history in wall_t / wall_r, one slot per wall.
 #pragma once
 #include <Kokkos_Core.hpp>
-
 #include <string>
 #include <type_traits>
 
@@ -19,16 +18,17 @@
 namespace geosph {
 
 // Rotation components: 1 in 2D (about z), 3 in 3D.
-template <int D> constexpr int spin_dim = D == 3 ? 3 : 1;
+template <int D>
+constexpr int spin_dim = D == 3 ? 3 : 1;
 
 template <int D>
 struct Grains {
   static constexpr int W = spin_dim<D>;
-  Kokkos::View<Real* [D]> x;      // centre
-  Kokkos::View<Real* [D]> v;      // velocity
-  Kokkos::View<Real* [W]> w;      // angular velocity
-  Kokkos::View<Real* [D]> f;      // force of the last evaluation (contacts, walls, gravity)
-  Kokkos::View<Real* [W]> tq;     // torque of the last evaluation
+  Kokkos::View<Real* [D]> x;   // centre
+  Kokkos::View<Real* [D]> v;   // velocity
+  Kokkos::View<Real* [W]> w;   // angular velocity
+  Kokkos::View<Real* [D]> f;   // force of the last evaluation (contacts, walls, gravity)
+  Kokkos::View<Real* [W]> tq;  // torque of the last evaluation
   Kokkos::View<Real*> radius;
   Kokkos::View<Real*> m;          // mass
   Kokkos::View<Real*> inertia;    // moment of inertia (2/5 m R^2 sphere, 1/2 m R^2 disk)
@@ -44,9 +44,9 @@ struct Grains {
   Kokkos::View<Real**> wall_r;    // rolling moment per analytic wall, W components
   // Each pair is evaluated once, by its lower-id grain, into one entry of the compact pair
   // buffers (rows of upper partners back to back); both grains find it through pair_of.
-  Kokkos::View<int**> pair_of;    // pair-buffer entry of slot s
-  Kokkos::View<int*> first_upper; // first slot whose partner has a higher id
-  Kokkos::View<int*> pair_start;  // first pair-buffer entry of the grain's upper partners
+  Kokkos::View<int**> pair_of;      // pair-buffer entry of slot s
+  Kokkos::View<int*> first_upper;   // first slot whose partner has a higher id
+  Kokkos::View<int*> pair_start;    // first pair-buffer entry of the grain's upper partners
   Kokkos::View<Real* [D]> pair_f;   // force on the lower-id grain (not per grain: sized by pairs)
   Kokkos::View<Real* [W]> pair_ta;  // torque on the lower-id grain
   Kokkos::View<Real* [W]> pair_tb;  // torque on the higher-id grain
@@ -57,9 +57,13 @@ struct Grains {
   int capacity() const { return int(m.extent(0)); }
 
   template <class F>
-  void for_each_field(F&& f) { fields_of(*this, f); }
+  void for_each_field(F&& f) {
+    fields_of(*this, f);
+  }
   template <class F>
-  void for_each_field(F&& f) const { fields_of(*this, f); }
+  void for_each_field(F&& f) const {
+    fields_of(*this, f);
+  }
 
   void allocate(int cap, int contact_slots, int n_walls) {
     slots = contact_slots;

@@ -10,13 +10,13 @@
 namespace geosph {
 
 struct NormalForce {
-  Real F;     // total normal force on the pair, along the line of centres
-  Real S;     // tangent stiffness of the elastic part
-  Real Sm;    // sqrt(S m): the dashpots scale with it (the tangential one by sqrt(kt/S))
+  Real F;   // total normal force on the pair, along the line of centres
+  Real S;   // tangent stiffness of the elastic part
+  Real Sm;  // sqrt(S m): the dashpots scale with it (the tangential one by sqrt(kt/S))
 };
 
-KOKKOS_FORCEINLINE_FUNCTION NormalForce normal_force(const ContactLaw& law, Real delta, Real vn, Real R,
-                                                Real m) {
+KOKKOS_FORCEINLINE_FUNCTION NormalForce normal_force(const ContactLaw& law, Real delta, Real vn,
+                                                     Real R, Real m) {
   NormalForce r;
   Real Fel, gamma;
   if (law.normal == NormalModel::Hertz) {

@@ -14,8 +14,8 @@
 namespace geosph {
 
 KOKKOS_FORCEINLINE_FUNCTION Vec3 rolling_moment(const ContactLaw& law, Vec3& Mr, const Vec3& n,
-                                           const Vec3& w_roll, Real Fn, Real S, Real R, Real Ir,
-                                           Real dt) {
+                                                const Vec3& w_roll, Real Fn, Real S, Real R,
+                                                Real Ir, Real dt) {
   const Real cap = law.mu_r * R * math::fabs(Fn);
   if (law.rolling == RollingModel::ConstantTorque) {
     const Real w2 = dot(w_roll, w_roll);

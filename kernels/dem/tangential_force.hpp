@@ -22,10 +22,11 @@ KOKKOS_FORCEINLINE_FUNCTION Vec3 tangential_force(const ContactLaw& law, Vec3& x
     return Vec3::zero();
   }
   xi = rotate_into_plane(xi, n) + dt * vt;
-  // kt = 8 G* a = (4 G*/E*) S for Mindlin, kt = (kt/kn) kn linear: sqrt(kt m) = sqrt(kt/S) sqrt(S m)
+  // kt = 8 G* a = (4 G*/E*) S for Mindlin, kt = (kt/kn) kn linear: sqrt(kt m) = sqrt(kt/S) sqrt(S
+  // m)
   const Real kt = law.kt_over_S * N.S;
-  const Real gamma = (law.normal == NormalModel::Hertz ? Real(1.8257418583505538) : Real(2)) * law.beta_t *
-                     law.sqrt_kt_over_S * N.Sm;  // 2 sqrt(5/6) for Hertz
+  const Real gamma = (law.normal == NormalModel::Hertz ? Real(1.8257418583505538) : Real(2)) *
+                     law.beta_t * law.sqrt_kt_over_S * N.Sm;  // 2 sqrt(5/6) for Hertz
   const Vec3 spring = (-kt) * xi;
   const Real cap = law.mu * math::fabs(N.F);
   const Real s2 = dot(spring, spring);

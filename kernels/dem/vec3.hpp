@@ -19,22 +19,28 @@ KOKKOS_INLINE_FUNCTION Vec3 cross(const Vec3& a, const Vec3& b) {
   return vec3(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]);
 }
 // Row i of a D-column View as a 3-vector (zero-padded), and back (the first D components).
-template <int D, class V> KOKKOS_INLINE_FUNCTION Vec3 load3(const V& view, int i, int offset = 0) {
+template <int D, class V>
+KOKKOS_INLINE_FUNCTION Vec3 load3(const V& view, int i, int offset = 0) {
   Vec3 r = Vec3::zero();
   for (int a = 0; a < D; ++a) r[a] = view(i, offset + a);
   return r;
 }
-template <int D, class V> KOKKOS_INLINE_FUNCTION void store3(const V& view, int i, const Vec3& r, int offset = 0) {
+template <int D, class V>
+KOKKOS_INLINE_FUNCTION void store3(const V& view, int i, const Vec3& r, int offset = 0) {
   for (int a = 0; a < D; ++a) view(i, offset + a) = r[a];
 }
 // Angular quantities: 3 components in 3D, the z component alone in 2D.
-template <int D, class V> KOKKOS_INLINE_FUNCTION Vec3 load_spin(const V& view, int i, int offset = 0) {
+template <int D, class V>
+KOKKOS_INLINE_FUNCTION Vec3 load_spin(const V& view, int i, int offset = 0) {
   if (D == 3) return load3<3>(view, i, offset);
   return vec3(Real(0), Real(0), view(i, offset));
 }
-template <int D, class V> KOKKOS_INLINE_FUNCTION void store_spin(const V& view, int i, const Vec3& r, int offset = 0) {
-  if (D == 3) store3<3>(view, i, r, offset);
-  else view(i, offset) = r[2];
+template <int D, class V>
+KOKKOS_INLINE_FUNCTION void store_spin(const V& view, int i, const Vec3& r, int offset = 0) {
+  if (D == 3)
+    store3<3>(view, i, r, offset);
+  else
+    view(i, offset) = r[2];
 }
 // Keeps a history vector in the current tangent plane (normal n) without changing its length:
 // a pair turning rigidly carries its spring along (tests/unit/test_dem_contact.cpp).

@@ -1,11 +1,11 @@
 #include "diagnostics/probes.hpp"
 
-#include "core/ordered_sum.hpp"
-#include "diagnostics/thickness_front.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "core/ordered_sum.hpp"
+#include "diagnostics/thickness_front.hpp"
 
 namespace geosph {
 
@@ -34,7 +34,8 @@ void probe_pressure(const Particles<D>& P, const CellGrid<D>& grid, const Smooth
   const CellGrid<D> g = grid;
   Kokkos::parallel_for(
       "geosph::diagnostics::probe_pressure", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int k) {
-        out(k) = shepard_mean(Pc, g, W, load<D>(points, k), Kind::Fluid, [&](int j) { return Pc.p(j); });
+        out(k) =
+            shepard_mean(Pc, g, W, load<D>(points, k), Kind::Fluid, [&](int j) { return Pc.p(j); });
       });
 }
 
@@ -69,8 +70,8 @@ Real max_coordinate(const Particles<D>& P, int begin, int end, int axis) {
 
 namespace detail {
 template <int D>
-KOKKOS_INLINE_FUNCTION Real soil_fill(const Particles<D>& P, const CellGrid<D>& g, const SmoothingKernel<D>& W,
-                                      int i, const Vec<D>& xi) {
+KOKKOS_INLINE_FUNCTION Real soil_fill(const Particles<D>& P, const CellGrid<D>& g,
+                                      const SmoothingKernel<D>& W, int i, const Vec<D>& xi) {
   Real fill = W.W(Real(0)) * P.m(i) / P.rho(i);
   g.for_each_neighbour(xi, i, [&](int j, const Vec<D>&, Real r) {
     if (P.kind(j) == int(Kind::Soil)) fill += W.W(r) * P.m(j) / P.rho(j);
@@ -80,12 +81,13 @@ KOKKOS_INLINE_FUNCTION Real soil_fill(const Particles<D>& P, const CellGrid<D>& 
 }  // namespace detail
 
 template <int D>
-Real kinetic_energy_bulk(const Particles<D>& P, const CellGrid<D>& grid, const SmoothingKernel<D>& W,
-                         Real min_fill) {
+Real kinetic_energy_bulk(const Particles<D>& P, const CellGrid<D>& grid,
+                         const SmoothingKernel<D>& W, Real min_fill) {
   const Particles<D> Pc = P;
   const CellGrid<D> g = grid;
   return Real(ordered_sum(
-      "geosph::diagnostics::kinetic_energy_bulk", P.soil_begin(), P.soil_end(), KOKKOS_LAMBDA(int i) {
+      "geosph::diagnostics::kinetic_energy_bulk", P.soil_begin(), P.soil_end(),
+      KOKKOS_LAMBDA(int i) {
         const Vec<D> xi = load<D>(Pc.x, i);
         if (detail::soil_fill(Pc, g, W, i, xi) < min_fill) return Real(0);
         Real v2 = 0;
@@ -95,14 +97,15 @@ Real kinetic_energy_bulk(const Particles<D>& P, const CellGrid<D>& grid, const S
 }
 
 template <int D>
-Real max_coordinate_bulk(const Particles<D>& P, const CellGrid<D>& grid, const SmoothingKernel<D>& W,
-                         int axis, Real min_fill) {
+Real max_coordinate_bulk(const Particles<D>& P, const CellGrid<D>& grid,
+                         const SmoothingKernel<D>& W, int axis, Real min_fill) {
   Real best = -std::numeric_limits<Real>::infinity();
   if (P.soil_end() <= P.soil_begin()) return best;
   const Particles<D> Pc = P;
   const CellGrid<D> g = grid;
   Kokkos::parallel_reduce(
-      "geosph::diagnostics::max_coordinate_bulk", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
+      "geosph::diagnostics::max_coordinate_bulk",
+      Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
       KOKKOS_LAMBDA(int i, Real& m) {
         const Vec<D> xi = load<D>(Pc.x, i);
         if (!(xi[axis] > m)) return;
@@ -114,10 +117,11 @@ Real max_coordinate_bulk(const Particles<D>& P, const CellGrid<D>& grid, const S
 
 namespace probe_detail {
 
-// Calls f(s) for every slot s of `sorted` in the cells whose index along `axis` lies in [c_lo, c_hi]
-// (all cells of the other axes): one contiguous range per row along axis 0.
+// Calls f(s) for every slot s of `sorted` in the cells whose index along `axis` lies in [c_lo,
+// c_hi] (all cells of the other axes): one contiguous range per row along axis 0.
 template <int D, class F>
-KOKKOS_INLINE_FUNCTION void for_each_in_columns(const CellGrid<D>& g, int axis, int c_lo, int c_hi, F&& f) {
+KOKKOS_INLINE_FUNCTION void for_each_in_columns(const CellGrid<D>& g, int axis, int c_lo, int c_hi,
+                                                F&& f) {
   int rows = 1;
   for (int a = 1; a < D; ++a) rows *= g.nc[a];
   for (int r = 0; r < rows; ++r) {
@@ -144,8 +148,8 @@ KOKKOS_INLINE_FUNCTION void for_each_in_columns(const CellGrid<D>& g, int axis, 
 // beyond it, and the interpolation between them on the host. A few thousand nodes at most, off
 // the hot path like every probe.
 template <int D>
-Real deposit_front(const Particles<D>& P, const CellGrid<D>& grid, int axis, Real min_thickness, Real window,
-                   Real across) {
+Real deposit_front(const Particles<D>& P, const CellGrid<D>& grid, int axis, Real min_thickness,
+                   Real window, Real across) {
   namespace tf = thickness_front;
   const Real none = -std::numeric_limits<Real>::infinity();
   if (P.soil_end() <= P.soil_begin()) return none;
@@ -153,7 +157,8 @@ Real deposit_front(const Particles<D>& P, const CellGrid<D>& grid, int axis, Rea
   const CellGrid<D> g = grid;
   const double delta = double(window) / tf::nodes_per_window;
   const double lo = double(g.lo[axis]), hi = lo + double(g.nc[axis]) / double(g.inv_cell[axis]);
-  const long first = long(std::floor(lo / delta)) - 1, count = long(std::ceil(hi / delta)) + 2 - first;
+  const long first = long(std::floor(lo / delta)) - 1,
+             count = long(std::ceil(hi / delta)) + 2 - first;
   const double need = double(min_thickness) * double(window) * double(across);
   Kokkos::View<double*> node_volume("geosph::diagnostics::node_volume", count);
   Kokkos::View<double*> node_thickness("geosph::diagnostics::node_thickness", count);
@@ -174,7 +179,9 @@ Real deposit_front(const Particles<D>& P, const CellGrid<D>& grid, int axis, Rea
       });
   Kokkos::parallel_for(
       "geosph::diagnostics::node_thickness", Kokkos::RangePolicy<>(0, count),
-      KOKKOS_LAMBDA(long k) { node_thickness(k) = tf::node_thickness(node_volume.data(), count, k); });
+      KOKKOS_LAMBDA(long k) {
+        node_thickness(k) = tf::node_thickness(node_volume.data(), count, k);
+      });
   const int b0 = P.soil_begin(), b1 = P.soil_end();
   Real xa = none;
   Kokkos::parallel_reduce(
@@ -184,7 +191,8 @@ Real deposit_front(const Particles<D>& P, const CellGrid<D>& grid, int axis, Rea
         if (x > m && tf::at(node_thickness.data(), first, count, delta, double(x)) >= need) m = x;
       },
       Kokkos::Max<Real>(xa));
-  if (!(xa > -std::numeric_limits<Real>::max())) return none;  // (the reducer starts from the lowest finite value)
+  if (!(xa > -std::numeric_limits<Real>::max()))
+    return none;  // (the reducer starts from the lowest finite value)
   Real xb = std::numeric_limits<Real>::max();
   Kokkos::parallel_reduce(
       "geosph::diagnostics::front_next_beyond", Kokkos::RangePolicy<>(b0, b1),
@@ -203,24 +211,25 @@ template <int D>
 Real kinetic_energy(const Particles<D>& P, int begin, int end) {
   auto v = P.v;
   auto m = P.m;
-  return Real(ordered_sum("geosph::diagnostics::kinetic_energy", begin, end, KOKKOS_LAMBDA(int i) {
-    Real v2 = 0;
-    for (int d = 0; d < D; ++d) v2 += v(i, d) * v(i, d);
-    return Real(0.5) * m(i) * v2;
-  }));
+  return Real(ordered_sum(
+      "geosph::diagnostics::kinetic_energy", begin, end, KOKKOS_LAMBDA(int i) {
+        Real v2 = 0;
+        for (int d = 0; d < D; ++d) v2 += v(i, d) * v(i, d);
+        return Real(0.5) * m(i) * v2;
+      }));
 }
 
 template <int D>
 Real particle_volume(const Particles<D>& P, int begin, int end) {
   auto rho = P.rho;
   auto m = P.m;
-  return Real(ordered_sum("geosph::diagnostics::volume", begin, end,
-                          KOKKOS_LAMBDA(int i) { return m(i) / rho(i); }));
+  return Real(ordered_sum(
+      "geosph::diagnostics::volume", begin, end, KOKKOS_LAMBDA(int i) { return m(i) / rho(i); }));
 }
 
 template <int D>
-Real mean_displacement(const Particles<D>& P, const CellGrid<D>& grid, int material, const Real* lo, const Real* hi,
-                       int axis, int& count) {
+Real mean_displacement(const Particles<D>& P, const CellGrid<D>& grid, int material, const Real* lo,
+                       const Real* hi, int axis, int& count) {
   const Particles<D> Pc = P;
   const CellGrid<D> g = grid;
   Vec<D> blo, bhi;
@@ -233,8 +242,9 @@ Real mean_displacement(const Particles<D>& P, const CellGrid<D>& grid, int mater
     for (int a = 0; a < D; ++a) in = in && Pc.X(i, a) >= blo[a] && Pc.X(i, a) <= bhi[a];
     return in;
   };
-  const double n = ordered_sum("geosph::diagnostics::displacement_count", P.soil_begin(), P.soil_end(),
-                                             KOKKOS_LAMBDA(int i) { return in_box(i) ? Real(1) : Real(0); });
+  const double n = ordered_sum(
+      "geosph::diagnostics::displacement_count", P.soil_begin(), P.soil_end(),
+      KOKKOS_LAMBDA(int i) { return in_box(i) ? Real(1) : Real(0); });
   const double s = ordered_sum(
       "geosph::diagnostics::displacement", P.soil_begin(), P.soil_end(), KOKKOS_LAMBDA(int i) {
         if (!in_box(i)) return Real(0);
@@ -285,8 +295,8 @@ struct GaugeFill {
 }  // namespace probe_detail
 
 template <int D>
-Real gauge_surface(const Particles<D>& P, const CellGrid<D>& grid, const SmoothingKernel<D>& W, const Real* at,
-                   Real z_lo, Real z_hi, Real step) {
+Real gauge_surface(const Particles<D>& P, const CellGrid<D>& grid, const SmoothingKernel<D>& W,
+                   const Real* at, Real z_lo, Real z_hi, Real step) {
   Real best = -std::numeric_limits<Real>::infinity();
   const int ns = int((z_hi - z_lo) / step);
   if (P.fluid_end() <= P.fluid_begin() || ns < 2) return best;
@@ -316,25 +326,29 @@ template void probe_stress<3>(const Particles<3>&, const CellGrid<3>&, const Smo
                               const VectorView<3>&, const IntView&, const ScalarView&);
 template Real max_coordinate<2>(const Particles<2>&, int, int, int);
 template Real max_coordinate<3>(const Particles<3>&, int, int, int);
-template Real max_coordinate_bulk<2>(const Particles<2>&, const CellGrid<2>&, const SmoothingKernel<2>&,
-                                     int, Real);
-template Real max_coordinate_bulk<3>(const Particles<3>&, const CellGrid<3>&, const SmoothingKernel<3>&,
-                                     int, Real);
+template Real max_coordinate_bulk<2>(const Particles<2>&, const CellGrid<2>&,
+                                     const SmoothingKernel<2>&, int, Real);
+template Real max_coordinate_bulk<3>(const Particles<3>&, const CellGrid<3>&,
+                                     const SmoothingKernel<3>&, int, Real);
 template Real deposit_front<2>(const Particles<2>&, const CellGrid<2>&, int, Real, Real, Real);
 template Real deposit_front<3>(const Particles<3>&, const CellGrid<3>&, int, Real, Real, Real);
-template Real kinetic_energy_bulk<2>(const Particles<2>&, const CellGrid<2>&, const SmoothingKernel<2>&, Real);
-template Real kinetic_energy_bulk<3>(const Particles<3>&, const CellGrid<3>&, const SmoothingKernel<3>&, Real);
+template Real kinetic_energy_bulk<2>(const Particles<2>&, const CellGrid<2>&,
+                                     const SmoothingKernel<2>&, Real);
+template Real kinetic_energy_bulk<3>(const Particles<3>&, const CellGrid<3>&,
+                                     const SmoothingKernel<3>&, Real);
 template Real kinetic_energy<2>(const Particles<2>&, int, int);
 template Real kinetic_energy<3>(const Particles<3>&, int, int);
 template Real particle_volume<2>(const Particles<2>&, int, int);
 template Real particle_volume<3>(const Particles<3>&, int, int);
-template Real mean_displacement<2>(const Particles<2>&, const CellGrid<2>&, int, const Real*, const Real*, int, int&);
-template Real mean_displacement<3>(const Particles<3>&, const CellGrid<3>&, int, const Real*, const Real*, int, int&);
+template Real mean_displacement<2>(const Particles<2>&, const CellGrid<2>&, int, const Real*,
+                                   const Real*, int, int&);
+template Real mean_displacement<3>(const Particles<3>&, const CellGrid<3>&, int, const Real*,
+                                   const Real*, int, int&);
 template Real surface_elevation<2>(const Particles<2>&, Real, Real, Real);
 template Real surface_elevation<3>(const Particles<3>&, Real, Real, Real);
-template Real gauge_surface<2>(const Particles<2>&, const CellGrid<2>&, const SmoothingKernel<2>&, const Real*,
-                               Real, Real, Real);
-template Real gauge_surface<3>(const Particles<3>&, const CellGrid<3>&, const SmoothingKernel<3>&, const Real*,
-                               Real, Real, Real);
+template Real gauge_surface<2>(const Particles<2>&, const CellGrid<2>&, const SmoothingKernel<2>&,
+                               const Real*, Real, Real, Real);
+template Real gauge_surface<3>(const Particles<3>&, const CellGrid<3>&, const SmoothingKernel<3>&,
+                               const Real*, Real, Real, Real);
 
 }  // namespace geosph

@@ -33,7 +33,9 @@ struct StepScanPass {
     s[3] = o[3] > s[3] ? o[3] : s[3];
   }
   KOKKOS_INLINE_FUNCTION void join(double* s, const double* o) const { merge(s, o); }
-  KOKKOS_INLINE_FUNCTION void join(volatile double* s, const volatile double* o) const { merge(s, o); }
+  KOKKOS_INLINE_FUNCTION void join(volatile double* s, const volatile double* o) const {
+    merge(s, o);
+  }
   KOKKOS_INLINE_FUNCTION void operator()(int i, double* s) const {
     bool ok = math::isfinite(rho(i)) && rho(i) > Real(0);
     Real v2 = 0, a2 = 0;
@@ -65,7 +67,8 @@ StepScan scan_particles(const Particles<D>& P, const CellGrid<D>& grid, bool mov
   double out[4];
   const StepScanPass<D> pass{4, P.x, P.x_list, P.v, P.a, P.rho, grid, P.soil_begin()};
   Kokkos::parallel_reduce("geosph::diagnostics::step_scan",
-                          Kokkos::RangePolicy<>(moving_walls ? 0 : P.soil_begin(), P.fluid_end()), pass, out);
+                          Kokkos::RangePolicy<>(moving_walls ? 0 : P.soil_begin(), P.fluid_end()),
+                          pass, out);
   s.v_max = math::sqrt(Real(out[0]));
   s.a_max = math::sqrt(Real(out[1]));
   s.bad = out[2] >= double(INT_MAX) ? -1 : int(out[2]);
@@ -86,8 +89,10 @@ int flag_escaped(const Particles<D>& P, const CellGrid<D>& grid, const IntView& 
         bool finite = math::isfinite(rho(i)) && rho(i) > Real(0);
         bool outside = false;
         for (int d = 0; d < D; ++d) {
-          finite = finite && math::isfinite(x(i, d)) && math::isfinite(v(i, d)) && math::isfinite(a(i, d));
-          if (!g.periodic[d]) outside = outside || x(i, d) < g.lo[d] || x(i, d) > g.lo[d] + g.length[d];
+          finite = finite && math::isfinite(x(i, d)) && math::isfinite(v(i, d)) &&
+                   math::isfinite(a(i, d));
+          if (!g.periodic[d])
+            outside = outside || x(i, d) < g.lo[d] || x(i, d) > g.lo[d] + g.length[d];
         }
         const int f = (i >= first && finite && outside) ? 1 : 0;
         flag(i) = f;

@@ -9,10 +9,11 @@
 namespace geosph {
 
 struct StepScan {
-  Real v_max = 0;    // largest soil or fluid speed
-  Real a_max = 0;    // largest soil or fluid acceleration magnitude
-  int bad = -1;      // first bad particle, -1 if none
-  Real moved_max = 0;  // largest distance of a scanned particle from its position at the rows' build (x_list)
+  Real v_max = 0;  // largest soil or fluid speed
+  Real a_max = 0;  // largest soil or fluid acceleration magnitude
+  int bad = -1;    // first bad particle, -1 if none
+  Real moved_max =
+      0;  // largest distance of a scanned particle from its position at the rows' build (x_list)
 };
 
 template <int D>

@@ -39,7 +39,8 @@ KOKKOS_INLINE_FUNCTION double at(const double* T, long first, long count, double
   const double u = x / delta - double(first);
   const long k = u >= 0 ? long(u) : -long(-u) - 1;  // floor(u)
   const double f = u - double(k);
-  const double lo = (k >= 0 && k < count) ? T[k] : 0, hi = (k + 1 >= 0 && k + 1 < count) ? T[k + 1] : 0;
+  const double lo = (k >= 0 && k < count) ? T[k] : 0,
+               hi = (k + 1 >= 0 && k + 1 < count) ? T[k + 1] : 0;
   return lo + f * (hi - lo);
 }
 

@@ -4,20 +4,24 @@
 #include "sph/tait_eos.hpp"
 
 namespace geosph {
-namespace detail {  // named, not anonymous: nvcc rejects device lambdas in internal-linkage functions
+namespace detail {  // named, not anonymous: nvcc rejects device lambdas in internal-linkage
+                    // functions
 
 template <int D>
 KOKKOS_INLINE_FUNCTION Real wrap(const CellGrid<D>& g, int d, Real x) {
   if (g.periodic[d]) {
-    if (x < g.lo[d]) x += g.length[d];
-    else if (x >= g.lo[d] + g.length[d]) x -= g.length[d];
+    if (x < g.lo[d])
+      x += g.length[d];
+    else if (x >= g.lo[d] + g.length[d])
+      x -= g.length[d];
   }
   return x;
 }
 
 // The motion part, shared by fluid and soil.
 template <int D>
-KOKKOS_INLINE_FUNCTION void predict_motion(const Particles<D>& Q, const CellGrid<D>& g, int i, Real half) {
+KOKKOS_INLINE_FUNCTION void predict_motion(const Particles<D>& Q, const CellGrid<D>& g, int i,
+                                           Real half) {
   for (int d = 0; d < D; ++d) {
     const Real x = Q.x(i, d), v = Q.v(i, d);
     Q.x0(i, d) = x;
@@ -31,7 +35,8 @@ KOKKOS_INLINE_FUNCTION void predict_motion(const Particles<D>& Q, const CellGrid
 }
 
 template <int D>
-KOKKOS_INLINE_FUNCTION void correct_motion(const Particles<D>& Q, const CellGrid<D>& g, int i, Real dt) {
+KOKKOS_INLINE_FUNCTION void correct_motion(const Particles<D>& Q, const CellGrid<D>& g, int i,
+                                           Real dt) {
   for (int d = 0; d < D; ++d) {
     Q.x(i, d) = wrap(g, d, Q.x0(i, d) + dt * Q.v(i, d));
     Q.v(i, d) = Q.v0(i, d) + dt * Q.a(i, d);
@@ -136,13 +141,19 @@ void update_fluid_pressure(const Particles<D>& P, const FluidTable& fluids) {
   const bool porous = P.coupling_fields;
   Kokkos::parallel_for(
       "geosph::integrate::pressure", Kokkos::RangePolicy<>(P.fluid_begin(), P.fluid_end()),
-      KOKKOS_LAMBDA(int i) { p(i) = tait_pressure(fluids(mat(i)), porous ? rho(i) / n(i) : rho(i)); });
+      KOKKOS_LAMBDA(int i) {
+        p(i) = tait_pressure(fluids(mat(i)), porous ? rho(i) / n(i) : rho(i));
+      });
 }
 
-template void predict<2>(const Particles<2>&, const CellGrid<2>&, const FluidTable&, const SoilTable&, Real, Phases);
-template void predict<3>(const Particles<3>&, const CellGrid<3>&, const FluidTable&, const SoilTable&, Real, Phases);
-template void correct<2>(const Particles<2>&, const CellGrid<2>&, const FluidTable&, const SoilTable&, Real, Phases);
-template void correct<3>(const Particles<3>&, const CellGrid<3>&, const FluidTable&, const SoilTable&, Real, Phases);
+template void predict<2>(const Particles<2>&, const CellGrid<2>&, const FluidTable&,
+                         const SoilTable&, Real, Phases);
+template void predict<3>(const Particles<3>&, const CellGrid<3>&, const FluidTable&,
+                         const SoilTable&, Real, Phases);
+template void correct<2>(const Particles<2>&, const CellGrid<2>&, const FluidTable&,
+                         const SoilTable&, Real, Phases);
+template void correct<3>(const Particles<3>&, const CellGrid<3>&, const FluidTable&,
+                         const SoilTable&, Real, Phases);
 template void hold_soil_start<2>(const Particles<2>&);
 template void hold_soil_start<3>(const Particles<3>&);
 template void update_fluid_pressure<2>(const Particles<2>&, const FluidTable&);

@@ -2,8 +2,9 @@
 // Cells are at least support/reach wide, so all neighbours of a particle lie in the
 // (2 reach + 1)^D cells around it. reach 2 makes ~30 % fewer distance checks than reach 1
 // (5 x 5 cells of support/2 against 3 x 3 of one support in 2D): the 2D force loop runs 1.17x
-// faster, the whole step 1.04x (bench/README.md). `sorted` lists particle indices cell by cell, ascending inside a cell (a
-// stable order, so every sum over neighbours runs in the same order on any thread count).
+// faster, the whole step 1.04x (bench/README.md). `sorted` lists particle indices cell by cell,
+// ascending inside a cell (a stable order, so every sum over neighbours runs in the same order on
+// any thread count).
 //
 // The neighbour loop is written once here: callers pass a "pair law" callable
 // f(j, r_ij, r) with r_ij = x_i - x_j (minimum image on periodic axes), 0 < r < support.
@@ -27,18 +28,23 @@
 
 // Candidates that pass the distance filter are buffered before the pair law runs.
 #if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__) || defined(__SYCL_DEVICE_ONLY__)
-#define GEOSPH_FILTER_BUFFER 1   // GPUs: no local arrays (they spill); a warp diverges anyway
+#define GEOSPH_FILTER_BUFFER 1  // GPUs: no local arrays (they spill); a warp diverges anyway
 #else
 #define GEOSPH_FILTER_BUFFER 32  // CPUs: filter candidates branch-free into this buffer
 #endif
 
 // One SIMD loop over a Verlet row on CPUs (lanes = row entries, the neighbours' fields gathered),
 // over whole vectors of 64 bytes (rows are padded); device compilers run it as a plain loop.
-#if defined(_OPENMP) && !defined(__CUDA_ARCH__) && !defined(__HIP_DEVICE_COMPILE__) && !defined(__SYCL_DEVICE_ONLY__)
+#if defined(_OPENMP) && !defined(__CUDA_ARCH__) && !defined(__HIP_DEVICE_COMPILE__) && \
+    !defined(__SYCL_DEVICE_ONLY__)
+// (stringised: a _Pragma takes one string literal, which could not be wrapped at 100 columns)
+#define GEOSPH_PRAGMA(x) _Pragma(#x)
 #define GEOSPH_ROW_SIMD \
-  _Pragma("omp simd reduction(+ : s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13, s14, s15)")
+  GEOSPH_PRAGMA(omp simd reduction(+ : s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, \
+                                   s11, s12, s13, s14, s15))
 #define GEOSPH_ROW_SIMD_8 \
-  _Pragma("omp simd simdlen(8) reduction(+ : s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13, s14, s15)")
+  GEOSPH_PRAGMA(omp simd simdlen(8) reduction(+ : s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, \
+                                              s10, s11, s12, s13, s14, s15))
 #define GEOSPH_ROW_LANES int(64 / sizeof(Real))
 #else
 #define GEOSPH_ROW_SIMD
@@ -61,29 +67,35 @@ struct RowFloor {
 template <int D>
 struct CellGrid {
   static constexpr int reach = 2;  // cells per support radius (cell edge >= support / reach)
-  Real lo[D];        // domain lower corner
-  Real length[D];    // domain edge lengths
-  Real inv_cell[D];  // 1 / cell edge length
-  int nc[D];         // cells per axis
-  int periodic[D];   // 1 if the axis is periodic
-  Real support2;     // squared interaction radius
-  Real list2;        // squared radius of the Verlet rows, (support + skin)^2
+  Real lo[D];                      // domain lower corner
+  Real length[D];                  // domain edge lengths
+  Real inv_cell[D];                // 1 / cell edge length
+  int nc[D];                       // cells per axis
+  int periodic[D];                 // 1 if the axis is periodic
+  Real support2;                   // squared interaction radius
+  Real list2;                      // squared radius of the Verlet rows, (support + skin)^2
   int ncells = 0;
   IntView cell_start;  // ncells + 1 offsets into `sorted`
   IntView sorted;      // particle indices ordered by cell
   IntView cell_of;     // linear cell index of each particle
   IntView counts;      // scratch for the counting sort (ncells)
   VectorView<D> xs;    // positions in `sorted` order: the distance test streams them contiguously
-  int rows = 0;          // particles [0, rows) have a Verlet row; 0: every query scans cells
-  int row_stride = 0;    // slots per row in row_nbr: the longest row the build allowed + 1 spare, in whole 16s
-  IntView row_count;     // entries in each row
-  IntView row_nbr;       // row i at [i row_stride, i row_stride + row_count(i)), in the build's cell-scan order
-  VectorView<D> xl;      // current positions, for the rows' distance tests
+  int rows = 0;        // particles [0, rows) have a Verlet row; 0: every query scans cells
+  int row_stride =
+      0;  // slots per row in row_nbr: the longest row the build allowed + 1 spare, in whole 16s
+  IntView row_count;  // entries in each row
+  IntView row_nbr;    // row i at [i row_stride, i row_stride + row_count(i)), in the build's
+                      // cell-scan order
+  VectorView<D> xl;   // current positions, for the rows' distance tests
 
   KOKKOS_INLINE_FUNCTION bool has_row(int i) const { return i >= 0 && i < rows; }
   // 64-bit offsets: n x row_stride passes 2^31 at about 17 M particles in 3D
-  KOKKOS_INLINE_FUNCTION std::size_t row_begin(int i) const { return std::size_t(i) * std::size_t(row_stride); }
-  KOKKOS_INLINE_FUNCTION std::size_t row_end(int i) const { return row_begin(i) + std::size_t(row_count(i)); }
+  KOKKOS_INLINE_FUNCTION std::size_t row_begin(int i) const {
+    return std::size_t(i) * std::size_t(row_stride);
+  }
+  KOKKOS_INLINE_FUNCTION std::size_t row_end(int i) const {
+    return row_begin(i) + std::size_t(row_count(i));
+  }
   // A row's length rounded up to whole SIMD vectors (the padding repeats the particle itself).
   static constexpr int row_lanes = GEOSPH_ROW_LANES;
   // The fluid's sums over rows run as SIMD loops in 3D only: in 2D a row (~23 entries) is too
@@ -92,7 +104,9 @@ struct CellGrid {
   // 3D (sph/fluid_lanes.hpp). The 2D soil law, with more arithmetic a gathered value, runs its
   // rows as SIMD loops (soil/soil_rates.cpp).
   static constexpr bool simd_rows = D == 3;
-  KOKKOS_INLINE_FUNCTION static int padded_count(int count) { return (count + row_lanes - 1) / row_lanes * row_lanes; }
+  KOKKOS_INLINE_FUNCTION static int padded_count(int count) {
+    return (count + row_lanes - 1) / row_lanes * row_lanes;
+  }
 
   KOKKOS_INLINE_FUNCTION int axis_cell(Real xa, int a) const {
     int c = int(math::floor((xa - lo[a]) * inv_cell[a]));
@@ -111,8 +125,10 @@ struct CellGrid {
   KOKKOS_INLINE_FUNCTION void minimum_image(Vec<D>& d) const {
     for (int a = 0; a < D; ++a) {
       if (!periodic[a]) continue;
-      if (d[a] > Real(0.5) * length[a]) d[a] -= length[a];
-      else if (d[a] < Real(-0.5) * length[a]) d[a] += length[a];
+      if (d[a] > Real(0.5) * length[a])
+        d[a] -= length[a];
+      else if (d[a] < Real(-0.5) * length[a])
+        d[a] += length[a];
     }
   }
 
@@ -138,8 +154,10 @@ struct CellGrid {
   template <bool Coincident = false, bool SimdScan = false, class F>
   KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbour(const Vec<D>& xi, int self, F&& f) const {
     const NoFactor none;
-    if (self >= 0 && self < rows) for_each_in_row<Coincident>(xi, self, f, none);
-    else scan_cells<Coincident, SimdScan>(xi, self, support2, f, none);
+    if (self >= 0 && self < rows)
+      for_each_in_row<Coincident>(xi, self, f, none);
+    else
+      scan_cells<Coincident, SimdScan>(xi, self, support2, f, none);
   }
 
   // As for_each_neighbour, calling f(j, r_ij, r, factor(r)): the factor (a kernel gradient, say)
@@ -147,10 +165,12 @@ struct CellGrid {
   // roots and its divisions run side by side instead of at the head of each pair law's chain of
   // dependent operations.
   template <bool Coincident = false, class Factor, class F>
-  KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbour_with(const Vec<D>& xi, int self, const Factor& factor,
-                                                           F&& f) const {
-    if (self >= 0 && self < rows) for_each_in_row<Coincident>(xi, self, f, factor);
-    else scan_cells<Coincident>(xi, self, support2, f, factor);
+  KOKKOS_FORCEINLINE_FUNCTION void for_each_neighbour_with(const Vec<D>& xi, int self,
+                                                           const Factor& factor, F&& f) const {
+    if (self >= 0 && self < rows)
+      for_each_in_row<Coincident>(xi, self, f, factor);
+    else
+      scan_cells<Coincident>(xi, self, support2, f, factor);
   }
 
   struct NoFactor {};  // the pair law takes (j, r_ij, r)
@@ -162,8 +182,10 @@ struct CellGrid {
   // Otherwise g runs for every neighbour the scalar filter loop keeps (keep = true; it may branch
   // and return early). With a Factor (not NoFactor), g takes factor(r) in place of keep, as
   // for_each_neighbour_with.
-  template <int N, bool Coincident = false, bool Simd = simd_rows, class F, class G, class Factor = NoFactor>
-  KOKKOS_FORCEINLINE_FUNCTION void sum_over_neighbours(const Vec<D>& xi, int self, F& f, G& g, Real (&sum)[N],
+  template <int N, bool Coincident = false, bool Simd = simd_rows, class F, class G,
+            class Factor = NoFactor>
+  KOKKOS_FORCEINLINE_FUNCTION void sum_over_neighbours(const Vec<D>& xi, int self, F& f, G& g,
+                                                       Real (&sum)[N],
                                                        const Factor& factor = Factor{}) const {
     static_assert(N >= 1 && N <= max_sums, "up to max_sums summed terms");
     Real s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;  // the pairs' sums
@@ -186,8 +208,10 @@ struct CellGrid {
         for (int k = 0; k < N; ++k) sum[k] += row[k];
         return;
       }
-      if constexpr (plain) scan_cells<Coincident>(xi, self, support2, filtered, factor);
-      else scan_cells<Coincident>(xi, self, support2, filtered_with, factor);
+      if constexpr (plain)
+        scan_cells<Coincident>(xi, self, support2, filtered, factor);
+      else
+        scan_cells<Coincident>(xi, self, support2, filtered_with, factor);
     } else if constexpr (plain) {
       for_each_neighbour<Coincident>(xi, self, filtered);
     } else {
@@ -201,10 +225,11 @@ struct CellGrid {
 
   // s_k += c[k] for k < N (named accumulators: an OpenMP reduction cannot take an array).
   template <int N>
-  KOKKOS_FORCEINLINE_FUNCTION static void accumulate(const Real (&c)[N], Real& s0, Real& s1, Real& s2, Real& s3,
-                                                     Real& s4, Real& s5, Real& s6, Real& s7, Real& s8, Real& s9,
-                                                     Real& s10, Real& s11, Real& s12, Real& s13, Real& s14,
-                                                     Real& s15) {
+  KOKKOS_FORCEINLINE_FUNCTION static void accumulate(const Real (&c)[N], Real& s0, Real& s1,
+                                                     Real& s2, Real& s3, Real& s4, Real& s5,
+                                                     Real& s6, Real& s7, Real& s8, Real& s9,
+                                                     Real& s10, Real& s11, Real& s12, Real& s13,
+                                                     Real& s14, Real& s15) {
     s0 += c[0];
     if constexpr (N > 1) s1 += c[1];
     if constexpr (N > 2) s2 += c[2];
@@ -240,17 +265,20 @@ struct CellGrid {
     }
     // x, y(, z) per particle (host layout) read through a local pointer: a law's stores may alias
     // the View's handle in *this, which would then be loaded in the loop and stop the vectoriser
-    constexpr bool right = std::is_same<typename VectorView<D>::array_layout, Kokkos::LayoutRight>::value;
+    constexpr bool right =
+        std::is_same<typename VectorView<D>::array_layout, Kokkos::LayoutRight>::value;
     const Real* x = xl.data();
     Real s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;
     Real s8 = 0, s9 = 0, s10 = 0, s11 = 0, s12 = 0, s13 = 0, s14 = 0, s15 = 0;
-    auto entry = [&](int k, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {  // row entry k's terms
+    auto entry = [&](int k, Real(&c)[N]) GEOSPH_INLINE_LAMBDA {  // row entry k's terms
       const int j = nbr[k];
       Vec<D> rij;
       auto axis = [&](int a) GEOSPH_INLINE_LAMBDA {
         Real xa;
-        if constexpr (right) xa = x[j * D + a];  // an int index: 32-bit gathers
-        else xa = xl(j, a);
+        if constexpr (right)
+          xa = x[j * D + a];  // an int index: 32-bit gathers
+        else
+          xa = xl(j, a);
         const Real d = xi[a] - xa;  // minimum image, branch-free
         rij[a] = d - period[a] * (Real(d > half[a]) - Real(d < -half[a]));
       };
@@ -285,7 +313,8 @@ struct CellGrid {
   // buffer: its lanes then hold pairs, not the row's skin and padding. Where AVX-512 (double, host)
   // is missing, sum_row itself (a scalar compaction lost to it).
   template <int N, bool Coincident, class F>
-  KOKKOS_FORCEINLINE_FUNCTION void sum_row_compact(const Vec<D>& xi, int self, F& f, Real (&sum)[N]) const {
+  KOKKOS_FORCEINLINE_FUNCTION void sum_row_compact(const Vec<D>& xi, int self, F& f,
+                                                   Real (&sum)[N]) const {
 #if GEOSPH_ROW_COLLECT_SIMD
     if constexpr (std::is_same<Real, double>::value &&
                   std::is_same<typename VectorView<D>::array_layout, Kokkos::LayoutRight>::value) {
@@ -305,15 +334,15 @@ struct CellGrid {
       double s8 = 0, s9 = 0, s10 = 0, s11 = 0, s12 = 0, s13 = 0, s14 = 0, s15 = 0;
       for (int k = 0; k < end; k += cap) {
         const int stop = end - k < cap ? end : k + cap;
-        const int n = compact_row_avx512<D, Coincident, cap + 8>(xl.data(), nbr, k, stop, xi_, self, period, half,
-                                                                 support2, jb, rb, r2b, 0);
+        const int n = compact_row_avx512<D, Coincident, cap + 8>(
+            xl.data(), nbr, k, stop, xi_, self, period, half, support2, jb, rb, r2b, 0);
         const int padded = (n + 7) / 8 * 8;
         for (int m = n; m < padded; ++m) {
           jb[m] = self;
           r2b[m] = 0.0;
           for (int a = 0; a < D; ++a) rb[a][m] = 0.0;
         }
-        auto entry = [&](int m, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
+        auto entry = [&](int m, Real(&c)[N]) GEOSPH_INLINE_LAMBDA {
           Vec<D> rij;  // components assigned one by one: the vectoriser keeps them in registers
           rij[0] = rb[0][m];
           if constexpr (D > 1) rij[1] = rb[1][m];
@@ -327,7 +356,8 @@ struct CellGrid {
           accumulate<N>(c, s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13, s14, s15);
         }
       }
-      const Real s[max_sums] = {s0, s1, s2, s3, s4, s5, s6, s7, s8, s9, s10, s11, s12, s13, s14, s15};
+      const Real s[max_sums] = {s0, s1, s2,  s3,  s4,  s5,  s6,  s7,
+                                s8, s9, s10, s11, s12, s13, s14, s15};
       for (int q = 0; q < N; ++q) sum[q] += s[q];
       return;
     }
@@ -350,7 +380,10 @@ struct CellGrid {
         int c = ci[a] + (code % span) - reach;
         code /= span;
         if (c < 0 || c >= nc[a]) {
-          if (!periodic[a]) { inside = false; break; }
+          if (!periodic[a]) {
+            inside = false;
+            break;
+          }
           c = (c < 0) ? c + nc[a] : c - nc[a];
         }
         base += c * stride;
@@ -361,14 +394,22 @@ struct CellGrid {
       const int lo = ci[0] - reach, hi = ci[0] + reach;
       int seg_lo[2] = {lo, 0}, seg_hi[2] = {hi, -1};
       if (periodic[0]) {
-        if (lo < 0) { seg_lo[0] = lo + nc[0]; seg_hi[0] = nc[0] - 1; seg_lo[1] = 0; seg_hi[1] = hi; }
-        else if (hi >= nc[0]) { seg_hi[0] = nc[0] - 1; seg_hi[1] = hi - nc[0]; }
+        if (lo < 0) {
+          seg_lo[0] = lo + nc[0];
+          seg_hi[0] = nc[0] - 1;
+          seg_lo[1] = 0;
+          seg_hi[1] = hi;
+        } else if (hi >= nc[0]) {
+          seg_hi[0] = nc[0] - 1;
+          seg_hi[1] = hi - nc[0];
+        }
       } else {
         seg_lo[0] = lo < 0 ? 0 : lo;
         seg_hi[0] = hi >= nc[0] ? nc[0] - 1 : hi;
       }
       const int nseg = seg_hi[1] >= seg_lo[1] ? 2 : 1;
-      for (int g = 0; g < nseg; ++g) f(cell_start(base + seg_lo[g]), cell_start(base + seg_hi[g] + 1));
+      for (int g = 0; g < nseg; ++g)
+        f(cell_start(base + seg_lo[g]), cell_start(base + seg_hi[g] + 1));
     }
   }
 
@@ -387,9 +428,12 @@ struct CellGrid {
       const int n = collect_scan_avx512<Coincident>(xi, self, radius2, j, r, r2);
       if (n >= 0) {
         Real w[scan_cap];
-        run_laws(f, factor, j, [&](int k, Vec<D>& rij) GEOSPH_INLINE_LAMBDA {
-          for (int a = 0; a < D; ++a) rij[a] = r[a][k];
-        }, r2, w, n);
+        run_laws(
+            f, factor, j,
+            [&](int k, Vec<D>& rij) GEOSPH_INLINE_LAMBDA {
+              for (int a = 0; a < D; ++a) rij[a] = r[a][k];
+            },
+            r2, w, n);
         return;
       }
     }
@@ -413,10 +457,12 @@ struct CellGrid {
   // count, or -1 where more than scan_cap are kept (the caller then scans again, scalar). Not
   // inlined and given only buffers (the law's own sums passed into a scan not inlined kept them
   // in memory: 10 % slower).
-  static constexpr int scan_cap = D == 3 ? 1024 : 256;  // the coupling supports keep ~100 (2D), ~500 (3D)
+  static constexpr int scan_cap =
+      D == 3 ? 1024 : 256;  // the coupling supports keep ~100 (2D), ~500 (3D)
   template <bool Coincident>
-  __attribute__((noinline)) int collect_scan_avx512(const Vec<D>& xi, int self, Real radius2, int* j,
-                                                    double (*r)[scan_cap + 8], double* r2) const {
+  __attribute__((noinline)) int collect_scan_avx512(const Vec<D>& xi, int self, Real radius2,
+                                                    int* j, double (*r)[scan_cap + 8],
+                                                    double* r2) const {
     double x[D], period[D], half[D];
     for (int a = 0; a < D; ++a) {
       x[a] = xi[a];
@@ -426,8 +472,9 @@ struct CellGrid {
     int n = 0;
     auto range = [&](int begin, int end) GEOSPH_INLINE_LAMBDA {
       for (int s = begin; s < end && n <= scan_cap; s += 8)
-        n = filter_block_avx512<D, Coincident, scan_cap + 8>(xs.data(), sorted.data(), s, end - s < 8 ? end - s : 8, x,
-                                                             self, period, half, radius2, j, r, r2, n);
+        n = filter_block_avx512<D, Coincident, scan_cap + 8>(xs.data(), sorted.data(), s,
+                                                             end - s < 8 ? end - s : 8, x, self,
+                                                             period, half, radius2, j, r, r2, n);
     };
     for_each_range(xi, range);
     return n <= scan_cap ? n : -1;
@@ -438,7 +485,8 @@ struct CellGrid {
   // (coincident ones included), in cell-scan order, written to out[0..min(count, cap)) and counted
   // in full (a count above cap says the row did not fit). Each candidate is written before the
   // test decides whether to keep it, so out needs one spare slot after cap.
-  KOKKOS_FORCEINLINE_FUNCTION int collect_row(const Vec<D>& xi, int self, int lowest, int* out, int cap) const {
+  KOKKOS_FORCEINLINE_FUNCTION int collect_row(const Vec<D>& xi, int self, int lowest, int* out,
+                                              int cap) const {
     int count = 0;
 #if GEOSPH_ROW_COLLECT_SIMD
     if constexpr (std::is_same<Real, double>::value) {
@@ -451,8 +499,8 @@ struct CellGrid {
         half[a] = 0.5 * length[a];
       }
       auto range = [&](int begin, int end) {
-        count = collect_range_avx512<D>(xs.data(), sorted.data(), begin, end, x, self, lowest, period, half, list2,
-                                        out, count, cap);
+        count = collect_range_avx512<D>(xs.data(), sorted.data(), begin, end, x, self, lowest,
+                                        period, half, list2, out, count, cap);
       };
       for_each_range(xi, range);
       return count;
@@ -473,7 +521,8 @@ struct CellGrid {
 
   // A Verlet row: the same filter over the row's particles at their current positions.
   template <bool Coincident, class F, class Factor>
-  KOKKOS_FORCEINLINE_FUNCTION void for_each_in_row(const Vec<D>& xi, int self, F& f, const Factor& factor) const {
+  KOKKOS_FORCEINLINE_FUNCTION void for_each_in_row(const Vec<D>& xi, int self, F& f,
+                                                   const Factor& factor) const {
     Filter<F, Factor> filter(f, factor);
     const std::size_t end = row_end(self);
     for (std::size_t s = row_begin(self); s < end; ++s) {
@@ -487,7 +536,8 @@ struct CellGrid {
 
  private:
   // xi - x(k), minimum image on periodic axes.
-  KOKKOS_FORCEINLINE_FUNCTION Vec<D> separation(const Vec<D>& xi, const VectorView<D>& x, int k) const {
+  KOKKOS_FORCEINLINE_FUNCTION Vec<D> separation(const Vec<D>& xi, const VectorView<D>& x,
+                                                int k) const {
     Vec<D> rij;
     for (int a = 0; a < D; ++a) rij[a] = xi[a] - x(k, a);
     minimum_image(rij);
@@ -499,8 +549,8 @@ struct CellGrid {
   // instead of at the head of each pair law's chain of dependent operations; then the factor
   // (into w), then f in buffer order.
   template <class F, class Factor, class Rij>
-  KOKKOS_FORCEINLINE_FUNCTION static void run_laws(F& f, const Factor& factor, const int* j, const Rij& rij_of,
-                                                   Real* r, Real* w, int n) {
+  KOKKOS_FORCEINLINE_FUNCTION static void run_laws(F& f, const Factor& factor, const int* j,
+                                                   const Rij& rij_of, Real* r, Real* w, int n) {
     for (int k = 0; k < n; ++k) r[k] = math::sqrt(r[k]);
     if constexpr (std::is_same<Factor, NoFactor>::value) {
       for (int k = 0; k < n; ++k) {
@@ -580,12 +630,13 @@ void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n);
 // SIMD vectors (padded_count). Row i holds only particles j >= floor(i). Deterministic for any
 // thread count.
 template <int D>
-void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const VectorView<D>& x_now, int n,
-                       const RowFloor& floor = RowFloor{});
+void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const VectorView<D>& x_now,
+                       int n, const RowFloor& floor = RowFloor{});
 
 // Largest squared displacement of particles [0, n) from x_ref (minimum image on periodic axes).
 template <int D>
-Real max_displacement2(const CellGrid<D>& grid, const VectorView<D>& x, const VectorView<D>& x_ref, int n);
+Real max_displacement2(const CellGrid<D>& grid, const VectorView<D>& x, const VectorView<D>& x_ref,
+                       int n);
 
 // Stable counting sort: order[k] lists indices [0, n) by ascending key, ascending index within a
 // key. offsets (nbins + 1) receives the bin starts. Deterministic for any thread count.

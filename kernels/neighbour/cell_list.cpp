@@ -1,8 +1,8 @@
 // Cell list construction: count -> exclusive scan -> place -> sort inside each bin by index.
 // Atomics only decide slots; the final per-bin sort makes the order independent of threads.
-#include "neighbour/cell_grid.hpp"
-
 #include <cmath>
+
+#include "neighbour/cell_grid.hpp"
 
 namespace geosph {
 
@@ -39,7 +39,8 @@ void counting_sort(const IntView& keys, int n, int nbins, const IntView& offsets
       });
   // Blocks of bins again: a block with no particle is one test.
   Kokkos::parallel_for(
-      "geosph::neighbour::sort_bins", Kokkos::RangePolicy<>(0, (nbins + block - 1) / block), KOKKOS_LAMBDA(int k) {
+      "geosph::neighbour::sort_bins", Kokkos::RangePolicy<>(0, (nbins + block - 1) / block),
+      KOKKOS_LAMBDA(int k) {
         const int b0 = k * block, b1 = b0 + block < nbins ? b0 + block : nbins;
         if (offsets(b1) == offsets(b0)) return;
         for (int b = b0; b < b1; ++b) {
@@ -106,8 +107,8 @@ void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n) {
 }
 
 template <int D>
-void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const VectorView<D>& x_now, int n,
-                       const RowFloor& floor) {
+void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const VectorView<D>& x_now,
+                       int n, const RowFloor& floor) {
   grid.rows = 0;  // the build's own cell scans must not walk old rows
   build_cell_list(grid, x_build, n);
   if (int(grid.row_count.extent(0)) < n) grid.row_count = IntView("geosph::row_count", n);
@@ -116,8 +117,9 @@ void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const Ve
   for (;;) {
     const int stride = grid.row_stride;
     if (grid.row_nbr.extent(0) < std::size_t(n) * std::size_t(stride))
-      grid.row_nbr = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::row_nbr")),
-                             std::size_t(n) * std::size_t(stride) + std::size_t(n) * std::size_t(stride) / 8);
+      grid.row_nbr =
+          IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::row_nbr")),
+                  std::size_t(n) * std::size_t(stride) + std::size_t(n) * std::size_t(stride) / 8);
     const CellGrid<D> g = grid;
     auto count = grid.row_count;
     auto nbr = grid.row_nbr;
@@ -143,7 +145,8 @@ void build_verlet_rows(CellGrid<D>& grid, const VectorView<D>& x_build, const Ve
 }
 
 template <int D>
-Real max_displacement2(const CellGrid<D>& grid, const VectorView<D>& x, const VectorView<D>& x_ref, int n) {
+Real max_displacement2(const CellGrid<D>& grid, const VectorView<D>& x, const VectorView<D>& x_ref,
+                       int n) {
   const CellGrid<D> g = grid;
   Real best = 0;
   Kokkos::parallel_reduce(
@@ -161,10 +164,14 @@ Real max_displacement2(const CellGrid<D>& grid, const VectorView<D>& x, const Ve
 
 template CellGrid<2> make_cell_grid<2>(const double*, const double*, const bool*, double, double);
 template CellGrid<3> make_cell_grid<3>(const double*, const double*, const bool*, double, double);
-template void build_verlet_rows<2>(CellGrid<2>&, const VectorView<2>&, const VectorView<2>&, int, const RowFloor&);
-template void build_verlet_rows<3>(CellGrid<3>&, const VectorView<3>&, const VectorView<3>&, int, const RowFloor&);
-template Real max_displacement2<2>(const CellGrid<2>&, const VectorView<2>&, const VectorView<2>&, int);
-template Real max_displacement2<3>(const CellGrid<3>&, const VectorView<3>&, const VectorView<3>&, int);
+template void build_verlet_rows<2>(CellGrid<2>&, const VectorView<2>&, const VectorView<2>&, int,
+                                   const RowFloor&);
+template void build_verlet_rows<3>(CellGrid<3>&, const VectorView<3>&, const VectorView<3>&, int,
+                                   const RowFloor&);
+template Real max_displacement2<2>(const CellGrid<2>&, const VectorView<2>&, const VectorView<2>&,
+                                   int);
+template Real max_displacement2<3>(const CellGrid<3>&, const VectorView<3>&, const VectorView<3>&,
+                                   int);
 template void build_cell_list<2>(CellGrid<2>&, const VectorView<2>&, int);
 template void build_cell_list<3>(CellGrid<3>&, const VectorView<3>&, int);
 

@@ -36,15 +36,30 @@ struct Permute<V, 2> {
 template <class V>
 void permute_through(V& field, const IntView& order, int n, V& spare) {
   if (spare.extent(0) != field.extent(0))
-    spare = V(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::reorder::spare")), field.layout());
-  Kokkos::parallel_for("geosph::neighbour::permute", Kokkos::RangePolicy<>(0, n), Permute<V>{spare, field, order});
+    spare =
+        V(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::reorder::spare")),
+          field.layout());
+  Kokkos::parallel_for("geosph::neighbour::permute", Kokkos::RangePolicy<>(0, n),
+                       Permute<V>{spare, field, order});
   std::swap(field, spare);
 }
 
-template <int D> IntView& scratch_for(ReorderScratch<D>& s, IntView&) { return s.ints; }
-template <int D> ScalarView& scratch_for(ReorderScratch<D>& s, ScalarView&) { return s.scalars; }
-template <int D> VectorView<D>& scratch_for(ReorderScratch<D>& s, VectorView<D>&) { return s.vectors; }
-template <int D> TensorView& scratch_for(ReorderScratch<D>& s, TensorView&) { return s.tensors; }
+template <int D>
+IntView& scratch_for(ReorderScratch<D>& s, IntView&) {
+  return s.ints;
+}
+template <int D>
+ScalarView& scratch_for(ReorderScratch<D>& s, ScalarView&) {
+  return s.scalars;
+}
+template <int D>
+VectorView<D>& scratch_for(ReorderScratch<D>& s, VectorView<D>&) {
+  return s.vectors;
+}
+template <int D>
+TensorView& scratch_for(ReorderScratch<D>& s, TensorView&) {
+  return s.tensors;
+}
 
 template <class V>
 void permute(V& field, const IntView& order, int n) {
@@ -61,11 +76,13 @@ void reorder_by_cell(Particles<D>& P, CellGrid<D>& grid, ReorderScratch<D>& scra
   const int n = P.n;
   if (n == 0) return;
   if (int(scratch.order.extent(0)) < n)
-    scratch.order = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::reorder::order")), n);
+    scratch.order = IntView(
+        Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string("geosph::reorder::order")), n);
   // The cell list already orders the particles by cell (ascending index inside a cell); a stable
   // partition of that order by kind gives the (kind, cell, index) order and keeps the
   // [wall | soil | fluid] ranges. Three scans over the particles, where a counting sort on
-  // kind * ncells + cell scanned three bins per cell (2D dam break, 40 k, with the cell list: 2.84 -> 1.37 ms).
+  // kind * ncells + cell scanned three bins per cell (2D dam break, 40 k, with the cell list: 2.84
+  // -> 1.37 ms).
   auto sorted = grid.sorted;
   auto kind = P.kind;
   auto order = scratch.order;

@@ -10,8 +10,9 @@
 
 #include "core/real.hpp"
 
-#if defined(__AVX512F__) && defined(__AVX512VL__) && !defined(__CUDA_ARCH__) && !defined(__HIP_DEVICE_COMPILE__) && \
-    !defined(__SYCL_DEVICE_ONLY__) && !defined(__CUDACC__) && !defined(__HIPCC__)
+#if defined(__AVX512F__) && defined(__AVX512VL__) && !defined(__CUDA_ARCH__) &&                   \
+    !defined(__HIP_DEVICE_COMPILE__) && !defined(__SYCL_DEVICE_ONLY__) && !defined(__CUDACC__) && \
+    !defined(__HIPCC__)
 #include <immintrin.h>
 
 #include <type_traits>
@@ -28,7 +29,8 @@ namespace geosph {
 inline __m512d minimum_image_avx512(__m512d d, double L, double half) {
   const __m512d Lv = _mm512_set1_pd(L);
   const __mmask8 above = _mm512_cmp_pd_mask(d, _mm512_set1_pd(half), _CMP_GT_OQ);
-  const __mmask8 below = _mm512_cmp_pd_mask(d, _mm512_set1_pd(-half), _CMP_LT_OQ) & __mmask8(~above);
+  const __mmask8 below =
+      _mm512_cmp_pd_mask(d, _mm512_set1_pd(-half), _CMP_LT_OQ) & __mmask8(~above);
   return _mm512_mask_add_pd(_mm512_mask_sub_pd(d, above, d, Lv), below, d, Lv);
 }
 
@@ -39,7 +41,9 @@ inline void load_components_avx512(const double* p, int n, __m512d (&out)[D]) {
   __m512d v[D];
   for (int k = 0; k < D; ++k) {
     const int valid = n * D - 8 * k;  // elements of this register inside the range
-    const __mmask8 m = valid >= 8 ? __mmask8(0xFF) : valid <= 0 ? __mmask8(0) : __mmask8((1u << valid) - 1u);
+    const __mmask8 m = valid >= 8   ? __mmask8(0xFF)
+                       : valid <= 0 ? __mmask8(0)
+                                    : __mmask8((1u << valid) - 1u);
     v[k] = _mm512_maskz_loadu_pd(m, p + 8 * k);
   }
   for (int a = 0; a < D; ++a) {
@@ -57,14 +61,15 @@ inline void load_components_avx512(const double* p, int n, __m512d (&out)[D]) {
 }
 
 // Appends the candidates s in [begin, end) of (sorted, xs) that lie within radius2 of xi (minimum
-// image where period[a] > 0), are not self and not below lowest to out, starting at out[count]; returns the new
-// count. Like the scalar loop, out holds cap + 1 slots, entries past cap are counted but not
-// written. A whole vector of 8 is stored only where it fits within the row's slots (register
-// compress, then one store: a compressing store to memory is microcoded on Zen 4); otherwise
-// the kept lanes are written one by one.
+// image where period[a] > 0), are not self and not below lowest to out, starting at out[count];
+// returns the new count. Like the scalar loop, out holds cap + 1 slots, entries past cap are
+// counted but not written. A whole vector of 8 is stored only where it fits within the row's slots
+// (register compress, then one store: a compressing store to memory is microcoded on Zen 4);
+// otherwise the kept lanes are written one by one.
 template <int D>
-inline int collect_range_avx512(const double* xs, const int* sorted, int begin, int end, const double (&xi)[D],
-                                int self, int lowest, const double (&period)[D], const double (&half)[D], double radius2,
+inline int collect_range_avx512(const double* xs, const int* sorted, int begin, int end,
+                                const double (&xi)[D], int self, int lowest,
+                                const double (&period)[D], const double (&half)[D], double radius2,
                                 int* out, int count, int cap) {
   const __m256i self_v = _mm256_set1_epi32(self), lowest_v = _mm256_set1_epi32(lowest);
   const __m512d radius2_v = _mm512_set1_pd(radius2);
@@ -81,10 +86,12 @@ inline int collect_range_avx512(const double* xs, const int* sorted, int begin, 
       r2 = a == 0 ? _mm512_mul_pd(d, d) : _mm512_fmadd_pd(d, d, r2);
     }
     const __mmask8 keep = _mm512_mask_cmp_pd_mask(live, r2, radius2_v, _CMP_LT_OQ) &
-                          _mm256_mask_cmpneq_epi32_mask(live, j, self_v) & _mm256_mask_cmpge_epi32_mask(live, j, lowest_v);
+                          _mm256_mask_cmpneq_epi32_mask(live, j, self_v) &
+                          _mm256_mask_cmpge_epi32_mask(live, j, lowest_v);
     const int kept = __builtin_popcount(unsigned(keep));
     if (count + 8 <= cap + 1) {
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + count), _mm256_maskz_compress_epi32(keep, j));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + count),
+                          _mm256_maskz_compress_epi32(keep, j));
     } else {
       alignas(32) int lanes[8];
       _mm256_store_si256(reinterpret_cast<__m256i*>(lanes), j);
@@ -105,8 +112,9 @@ inline int collect_range_avx512(const double* xs, const int* sorted, int begin, 
 // unless Coincident), not self, appended in order to j_out, r_out (component a in r_out[a]) and
 // r2_out from slot count on (8 slots must be free there); returns the new count.
 template <int D, bool Coincident, int W>
-inline int filter_block_avx512(const double* xs, const int* sorted, int begin, int n, const double (&xi)[D], int self,
-                               const double (&period)[D], const double (&half)[D], double radius2, int* j_out,
+inline int filter_block_avx512(const double* xs, const int* sorted, int begin, int n,
+                               const double (&xi)[D], int self, const double (&period)[D],
+                               const double (&half)[D], double radius2, int* j_out,
                                double (*r_out)[W], double* r2_out, int count) {
   const __mmask8 live = __mmask8((1u << n) - 1u);
   const __m256i j = _mm256_maskz_loadu_epi32(live, sorted + begin);
@@ -122,8 +130,10 @@ inline int filter_block_avx512(const double* xs, const int* sorted, int begin, i
   __mmask8 keep = _mm512_mask_cmp_pd_mask(live, r2, _mm512_set1_pd(radius2), _CMP_LT_OQ) &
                   _mm256_mask_cmpneq_epi32_mask(live, j, _mm256_set1_epi32(self));
   if constexpr (!Coincident) keep &= _mm512_cmp_pd_mask(r2, _mm512_setzero_pd(), _CMP_GT_OQ);
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(j_out + count), _mm256_maskz_compress_epi32(keep, j));
-  for (int a = 0; a < D; ++a) _mm512_storeu_pd(r_out[a] + count, _mm512_maskz_compress_pd(keep, d[a]));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(j_out + count),
+                      _mm256_maskz_compress_epi32(keep, j));
+  for (int a = 0; a < D; ++a)
+    _mm512_storeu_pd(r_out[a] + count, _mm512_maskz_compress_pd(keep, d[a]));
   _mm512_storeu_pd(r2_out + count, _mm512_maskz_compress_pd(keep, r2));
   return count + __builtin_popcount(unsigned(keep));
 }
@@ -134,8 +144,9 @@ inline int filter_block_avx512(const double* xs, const int* sorted, int begin, i
 // (component a in r_out[a], W slots each) and r2_out from slot n on (each needs 8 slots past what
 // it keeps); returns the new n. Positions x, y(, z) per point at x.
 template <int D, bool Coincident, int W>
-inline int compact_row_avx512(const double* x, const int* nbr, int begin, int end, const double (&xi)[D], int self,
-                              const double (&period)[D], const double (&half)[D], double radius2, int* j_out,
+inline int compact_row_avx512(const double* x, const int* nbr, int begin, int end,
+                              const double (&xi)[D], int self, const double (&period)[D],
+                              const double (&half)[D], double radius2, int* j_out,
                               double (*r_out)[W], double* r2_out, int n) {
   const __m256i self_v = _mm256_set1_epi32(self);
   const __m512d radius2_v = _mm512_set1_pd(radius2);
@@ -151,10 +162,13 @@ inline int compact_row_avx512(const double* x, const int* nbr, int begin, int en
       if (period[a] > 0.0) d[a] = minimum_image_avx512(d[a], period[a], half[a]);
       r2 = a == 0 ? _mm512_mul_pd(d[a], d[a]) : _mm512_fmadd_pd(d[a], d[a], r2);
     }
-    __mmask8 keep = _mm512_cmp_pd_mask(r2, radius2_v, _CMP_LT_OQ) & _mm256_cmpneq_epi32_mask(j, self_v);
+    __mmask8 keep =
+        _mm512_cmp_pd_mask(r2, radius2_v, _CMP_LT_OQ) & _mm256_cmpneq_epi32_mask(j, self_v);
     if constexpr (!Coincident) keep &= _mm512_cmp_pd_mask(r2, _mm512_setzero_pd(), _CMP_GT_OQ);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(j_out + n), _mm256_maskz_compress_epi32(keep, j));
-    for (int a = 0; a < D; ++a) _mm512_storeu_pd(r_out[a] + n, _mm512_maskz_compress_pd(keep, d[a]));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(j_out + n),
+                        _mm256_maskz_compress_epi32(keep, j));
+    for (int a = 0; a < D; ++a)
+      _mm512_storeu_pd(r_out[a] + n, _mm512_maskz_compress_pd(keep, d[a]));
     _mm512_storeu_pd(r2_out + n, _mm512_maskz_compress_pd(keep, r2));
     n += __builtin_popcount(unsigned(keep));
   }
@@ -168,12 +182,15 @@ inline void transpose_8x8_avx512(const double* const (&rec)[8], double* out) {
   constexpr __mmask8 all = 0xFF;
   __m512d r[8], t[8], u[8];
   for (int l = 0; l < 8; ++l) r[l] = _mm512_loadu_pd(rec[l]);
-  for (int q = 0; q < 4; ++q) {  // t[2q]: fields 0 2 4 6 of rows 2q, 2q+1 interleaved; t[2q+1]: 1 3 5 7
+  for (int q = 0; q < 4;
+       ++q) {  // t[2q]: fields 0 2 4 6 of rows 2q, 2q+1 interleaved; t[2q+1]: 1 3 5 7
     t[2 * q] = _mm512_maskz_unpacklo_pd(all, r[2 * q], r[2 * q + 1]);
     t[2 * q + 1] = _mm512_maskz_unpackhi_pd(all, r[2 * q], r[2 * q + 1]);
   }
-  const __m512i lo = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0), hi = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
-  for (int h = 0; h < 2; ++h) {  // rows 4h..4h+3: u[4h + f'] holds fields f', f' + 4 (f' = 0, 2, 1, 3)
+  const __m512i lo = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0),
+                hi = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
+  for (int h = 0; h < 2;
+       ++h) {  // rows 4h..4h+3: u[4h + f'] holds fields f', f' + 4 (f' = 0, 2, 1, 3)
     u[4 * h + 0] = _mm512_permutex2var_pd(t[4 * h], lo, t[4 * h + 2]);      // fields 0, 4
     u[4 * h + 1] = _mm512_permutex2var_pd(t[4 * h], hi, t[4 * h + 2]);      // fields 2, 6
     u[4 * h + 2] = _mm512_permutex2var_pd(t[4 * h + 1], lo, t[4 * h + 3]);  // fields 1, 5
@@ -182,7 +199,8 @@ inline void transpose_8x8_avx512(const double* const (&rec)[8], double* out) {
   const int field[4] = {0, 2, 1, 3};
   for (int q = 0; q < 4; ++q) {
     _mm512_store_pd(out + 8 * field[q], _mm512_maskz_shuffle_f64x2(all, u[q], u[4 + q], 0x44));
-    _mm512_store_pd(out + 8 * (field[q] + 4), _mm512_maskz_shuffle_f64x2(all, u[q], u[4 + q], 0xEE));
+    _mm512_store_pd(out + 8 * (field[q] + 4),
+                    _mm512_maskz_shuffle_f64x2(all, u[q], u[4 + q], 0xEE));
   }
 }
 #endif

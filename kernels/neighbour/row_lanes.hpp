@@ -42,8 +42,9 @@ struct RowLaneChunk {
 // position q of a chunk, fetch(q, js) reads whatever the caller takes one by one (js: the lanes'
 // neighbours); then law(chunk, q) runs for every position of the chunk, in row order.
 template <int D, int W, int C, class Factor, class Fetch, class Law>
-KOKKOS_FORCEINLINE_FUNCTION void walk_rows_as_lanes(const CellGrid<D>& grid, int i0, const double* rec,
-                                                    const double (&sx)[D][8], const Factor& factor, Fetch&& fetch,
+KOKKOS_FORCEINLINE_FUNCTION void walk_rows_as_lanes(const CellGrid<D>& grid, int i0,
+                                                    const double* rec, const double (&sx)[D][8],
+                                                    const Factor& factor, Fetch&& fetch,
                                                     Law&& law) {
   using Chunk = RowLaneChunk<D, W, C>;
   constexpr int L = Chunk::L, B = Chunk::B;

@@ -20,7 +20,12 @@
 
 namespace geosph {
 
-enum class DruckerPragerFit : int { PlaneStrain = 0, Compression = 1, Extension = 2, Inscribed = 3 };
+enum class DruckerPragerFit : int {
+  PlaneStrain = 0,
+  Compression = 1,
+  Extension = 2,
+  Inscribed = 3
+};
 
 struct DruckerPrager {
   Real alpha_phi, k_c, alpha_psi;
@@ -28,7 +33,8 @@ struct DruckerPrager {
   // Host: constants from c (Pa), phi and psi (radians).
   static DruckerPrager make(double c, double phi, double psi, DruckerPragerFit fit) {
     auto fitted = [fit](double angle, double coh, double& alpha, double& k) {
-      const double s = std::sin(angle), t = std::tan(angle), co = std::cos(angle), r3 = std::sqrt(3.0);
+      const double s = std::sin(angle), t = std::tan(angle), co = std::cos(angle),
+                   r3 = std::sqrt(3.0);
       switch (fit) {
         case DruckerPragerFit::PlaneStrain: {
           const double d = std::sqrt(9 + 12 * t * t);

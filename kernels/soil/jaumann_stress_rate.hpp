@@ -1,6 +1,7 @@
 // Stress rate of the elasto-plastic soil model, seed 000 ("Model for Soil", after Bui et al. 2008):
 //   d sigma / dt = sigma W^T + W sigma                         (Jaumann rotation, W the spin)
-//                + 2 G e' + K tr(eps') I                        (Hooke; e' the deviatoric strain rate)
+//                + 2 G e' + K tr(eps') I                        (Hooke; e' the deviatoric strain
+//                rate)
 //                - lambda' [3 alpha_psi K I + (G / sqrt(J2)) s]  (non-associated plastic flow)
 //   lambda' = [3 alpha_phi K tr(eps') + (G / sqrt(J2)) s : eps'] / (9 alpha_phi alpha_psi K + G)
 // on the yield surface (f >= 0) when loading (lambda' > 0), else 0. The velocity gradient
@@ -19,7 +20,11 @@ struct VelocityGradient {
   Real L[3][3];  // L[a][b] = d v_a / d x_b; plane strain: row and column 2 are zero
 
   KOKKOS_INLINE_FUNCTION SymTensor strain_rate() const {
-    return {L[0][0], L[1][1], L[2][2], Real(0.5) * (L[0][1] + L[1][0]), Real(0.5) * (L[0][2] + L[2][0]),
+    return {L[0][0],
+            L[1][1],
+            L[2][2],
+            Real(0.5) * (L[0][1] + L[1][0]),
+            Real(0.5) * (L[0][2] + L[2][0]),
             Real(0.5) * (L[1][2] + L[2][1])};
   }
   // spin W_ab = (L_ab - L_ba) / 2, stored as (W_xy, W_xz, W_yz)
@@ -54,8 +59,10 @@ KOKKOS_INLINE_FUNCTION Real plastic_multiplier(const SymTensor& s, const SymTens
 
 // The rate with the plastic multiplier lam = plastic_multiplier(s, grad.strain_rate(), el, dp)
 // given (a caller that also needs it computes it once).
-KOKKOS_FORCEINLINE_FUNCTION SymTensor jaumann_stress_rate(const SymTensor& s, const VelocityGradient& grad,
-                                                          const ElasticModuli& el, const DruckerPrager& dp, Real lam) {
+KOKKOS_FORCEINLINE_FUNCTION SymTensor jaumann_stress_rate(const SymTensor& s,
+                                                          const VelocityGradient& grad,
+                                                          const ElasticModuli& el,
+                                                          const DruckerPrager& dp, Real lam) {
   const SymTensor eps = grad.strain_rate();
   Real wxy, wxz, wyz;
   grad.spin(wxy, wxz, wyz);
@@ -71,8 +78,8 @@ KOKKOS_FORCEINLINE_FUNCTION SymTensor jaumann_stress_rate(const SymTensor& s, co
   const Real tr = eps.trace(), third = tr / Real(3);
   const SymTensor d = s.deviator();
   const Real q = math::sqrt(s.J2());
-  const Real pv = lam * Real(3) * dp.alpha_psi * el.K;         // volumetric plastic part
-  const Real pd = q > Real(0) ? lam * el.G / q : Real(0);      // deviatoric plastic part
+  const Real pv = lam * Real(3) * dp.alpha_psi * el.K;     // volumetric plastic part
+  const Real pd = q > Real(0) ? lam * el.G / q : Real(0);  // deviatoric plastic part
   SymTensor r;
   r.xx = rot[0][0] + Real(2) * el.G * (eps.xx - third) + el.K * tr - pv - pd * d.xx;
   r.yy = rot[1][1] + Real(2) * el.G * (eps.yy - third) + el.K * tr - pv - pd * d.yy;
@@ -83,8 +90,10 @@ KOKKOS_FORCEINLINE_FUNCTION SymTensor jaumann_stress_rate(const SymTensor& s, co
   return r;
 }
 
-KOKKOS_INLINE_FUNCTION SymTensor jaumann_stress_rate(const SymTensor& s, const VelocityGradient& grad,
-                                                     const ElasticModuli& el, const DruckerPrager& dp) {
+KOKKOS_INLINE_FUNCTION SymTensor jaumann_stress_rate(const SymTensor& s,
+                                                     const VelocityGradient& grad,
+                                                     const ElasticModuli& el,
+                                                     const DruckerPrager& dp) {
   return jaumann_stress_rate(s, grad, el, dp, plastic_multiplier(s, grad.strain_rate(), el, dp));
 }
 

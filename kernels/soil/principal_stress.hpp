@@ -28,9 +28,15 @@ KOKKOS_INLINE_FUNCTION Principal principal_2d(const SymTensor& s) {
     cs = math::sqrt(Real(0.5) * (Real(1) + cos2));
     sn = cs > Real(0) ? Real(0.5) * sin2 / cs : Real(1);
   }
-  p.vec[0][0] = cs;  p.vec[0][1] = sn;  p.vec[0][2] = 0;
-  p.vec[1][0] = -sn; p.vec[1][1] = cs;  p.vec[1][2] = 0;
-  p.vec[2][0] = 0;   p.vec[2][1] = 0;   p.vec[2][2] = 1;
+  p.vec[0][0] = cs;
+  p.vec[0][1] = sn;
+  p.vec[0][2] = 0;
+  p.vec[1][0] = -sn;
+  p.vec[1][1] = cs;
+  p.vec[1][2] = 0;
+  p.vec[2][0] = 0;
+  p.vec[2][1] = 0;
+  p.vec[2][2] = 1;
   return p;
 }
 

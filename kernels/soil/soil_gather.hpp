@@ -74,42 +74,54 @@ struct SoilRates {
 
   // The neighbour's fields from the particle Views (the lanes read a block's transposed records).
   struct Views {
-    KOKKOS_FORCEINLINE_FUNCTION bool is(const Particles<D>& P, int j, Kind k) const { return P.kind(j) == int(k); }
+    KOKKOS_FORCEINLINE_FUNCTION bool is(const Particles<D>& P, int j, Kind k) const {
+      return P.kind(j) == int(k);
+    }
     KOKKOS_FORCEINLINE_FUNCTION Real m(const Particles<D>& P, int j) const { return P.m(j); }
     KOKKOS_FORCEINLINE_FUNCTION Real rho(const Particles<D>& P, int j) const { return P.rho(j); }
     KOKKOS_FORCEINLINE_FUNCTION Real vol(const Particles<D>& P, int j) const { return P.vol(j); }
-    KOKKOS_FORCEINLINE_FUNCTION Vec<D> v(const Particles<D>& P, int j) const { return load<D>(P.v, j); }
-    KOKKOS_FORCEINLINE_FUNCTION SymTensor sigma(const Particles<D>& P, int j) const { return load_tensor(P.sigma, j); }
+    KOKKOS_FORCEINLINE_FUNCTION Vec<D> v(const Particles<D>& P, int j) const {
+      return load<D>(P.v, j);
+    }
+    KOKKOS_FORCEINLINE_FUNCTION SymTensor sigma(const Particles<D>& P, int j) const {
+      return load_tensor(P.sigma, j);
+    }
   };
 
   // Soil neighbour j's terms but the artificial stress: the density rate, the stress force, the
   // viscous force (Select: branch-free) and the velocity gradient's (VelocityGradientSum).
-  KOKKOS_FORCEINLINE_FUNCTION static Real soil_density_rate(Real m_j, const Vec<D>& v_ij, const Vec<D>& gradW) {
+  KOKKOS_FORCEINLINE_FUNCTION static Real soil_density_rate(Real m_j, const Vec<D>& v_ij,
+                                                            const Vec<D>& gradW) {
     return continuity_term(m_j, v_ij, gradW);
   }
-  KOKKOS_FORCEINLINE_FUNCTION static Vec<D> soil_stress(Real inv_rho_i, const SymTensor& sig_i, Real vol_j,
-                                                        const SymTensor& sig_j, const Vec<D>& gradW) {
+  KOKKOS_FORCEINLINE_FUNCTION static Vec<D> soil_stress(Real inv_rho_i, const SymTensor& sig_i,
+                                                        Real vol_j, const SymTensor& sig_j,
+                                                        const Vec<D>& gradW) {
     // m_j (sigma_i + sigma_j) / (rho_i rho_j) = V_j (sigma_i + sigma_j) / rho_i, walls included
     return stress_acceleration<D>(vol_j * inv_rho_i, sig_i + sig_j, gradW);
   }
   template <bool Select>
-  KOKKOS_FORCEINLINE_FUNCTION static Vec<D> soil_viscous(Real rho_i, const SphParams<D>& visc, Real c_p, Real m_j,
-                                                         Real rho_j, const Vec<D>& v_ij, const Vec<D>& r_ij, Real r,
-                                                         const Vec<D>& gradW) {
-    return viscous_acceleration<D, Select>(visc, m_j, c_p, Real(0.5) * (rho_i + rho_j), v_ij, r_ij, r, gradW);
+  KOKKOS_FORCEINLINE_FUNCTION static Vec<D> soil_viscous(Real rho_i, const SphParams<D>& visc,
+                                                         Real c_p, Real m_j, Real rho_j,
+                                                         const Vec<D>& v_ij, const Vec<D>& r_ij,
+                                                         Real r, const Vec<D>& gradW) {
+    return viscous_acceleration<D, Select>(visc, m_j, c_p, Real(0.5) * (rho_i + rho_j), v_ij, r_ij,
+                                           r, gradW);
   }
   // The artificial stress between soil particles i and j, added to f where one is in tension.
-  KOKKOS_FORCEINLINE_FUNCTION void add_tension(const Self& s, int j, Real r, const Vec<D>& gradW, Vec<D>& f) const {
+  KOKKOS_FORCEINLINE_FUNCTION void add_tension(const Self& s, int j, Real r, const Vec<D>& gradW,
+                                               Vec<D>& f) const {
     const SymTensor R_j = load_tensor(P.R, j);
     if (s.tension || nonzero<D>(R_j))
-      f += artificial_stress_acceleration<D>(P.m(j), s.R + R_j, prm.kernel.template W_as<K>(r) / prm.W_dp, s.s.as_n,
-                                             gradW);
+      f += artificial_stress_acceleration<D>(
+          P.m(j), s.R + R_j, prm.kernel.template W_as<K>(r) / prm.W_dp, s.s.as_n, gradW);
   }
 
   // Wall neighbour j: its density rate and velocity gradient terms, its force and the nearest wall.
-  KOKKOS_FORCEINLINE_FUNCTION void wall_pair(const Self& s, int j, const Vec<D>& r_ij, Real r, const Vec<D>& gradW,
-                                             Sums& u) const {
-    // walls' velocity in the slip law (the water's extrapolation is another field in a coupled case)
+  KOKKOS_FORCEINLINE_FUNCTION void wall_pair(const Self& s, int j, const Vec<D>& r_ij, Real r,
+                                             const Vec<D>& gradW, Sums& u) const {
+    // walls' velocity in the slip law (the water's extrapolation is another field in a coupled
+    // case)
     const VectorView<D>& wall_v = P.coupling_fields ? P.vg_soil : P.vg;
     const Real V_j = P.vol(j);
     const Vec<D> v_ij = s.v - load<D>(P.v, j);
@@ -139,9 +151,10 @@ struct SoilRates {
   // array and kept the loop scalar); visc, c_p: its soil's viscosity. Src: where j's fields are
   // read; GivenF: F_given is the kernel gradient factor at r (the lanes compute it beforehand).
   template <class Src = Views, bool GivenF = false>
-  KOKKOS_FORCEINLINE_FUNCTION void lane(Vec<D> v_i, Real rho_i, Real inv_rho_i, Real sxx, Real syy, Real sxy,
-                                        const SphParams<D>& visc, Real c_p, int j, Vec<D> r_ij, Real r, bool keep,
-                                        Real (&c)[N], Real F_given = Real(0), const Src& src = Src{}) const {
+  KOKKOS_FORCEINLINE_FUNCTION void lane(Vec<D> v_i, Real rho_i, Real inv_rho_i, Real sxx, Real syy,
+                                        Real sxy, const SphParams<D>& visc, Real c_p, int j,
+                                        Vec<D> r_ij, Real r, bool keep, Real (&c)[N],
+                                        Real F_given = Real(0), const Src& src = Src{}) const {
     static_assert(D == 2, "the masked soil law is 2D");
     const bool soil = src.is(P, j, Kind::Soil), wall = src.is(P, j, Kind::Wall);
     const Real dW = GivenF ? F_given : prm.kernel.template dWdr_over_r_as<K>(r);
@@ -156,15 +169,15 @@ struct SoilRates {
     sig_i.xy = sxy;
     sig_i.zz = sig_i.xz = sig_i.yz = Real(0);  // out of plane: not read by the 2D law
     c[0] = soil_density_rate(m_j, v_ij, gradW);
-    const Vec<D> f =
-        soil_stress(inv_rho_i, sig_i, vol_j, sig_j, gradW) +
-        soil_viscous<true>(rho_i, visc, c_p, m_j, src.rho(P, j), v_ij, r_ij, r, gradW);
+    const Vec<D> f = soil_stress(inv_rho_i, sig_i, vol_j, sig_j, gradW) +
+                     soil_viscous<true>(rho_i, visc, c_p, m_j, src.rho(P, j), v_ij, r_ij, r, gradW);
     c[1] = f[0];
     c[2] = f[1];
     const auto t = VelocityGradientSum<D>::terms_2d(vol_j, -v_ij, r_ij, gradW);
     GEOSPH_UNROLL
     for (int k = 0; k < 7; ++k) c[3 + k] = t.t[k];
-    c[10] = (keep & soil) ? Real(1) : Real(0);  // (selects: a conversion from int halved the lanes' vectors)
+    c[10] = (keep & soil) ? Real(1)
+                          : Real(0);  // (selects: a conversion from int halved the lanes' vectors)
     const Real ax = math::fabs(sig_j.xy);
     const bool maybe_tension = math::max(sig_j.xx + ax, sig_j.yy + ax) > Real(0);
     c[11] = (keep & (wall | (soil & maybe_tension))) ? Real(1) : Real(0);
@@ -191,27 +204,29 @@ struct SoilRates {
   template <bool All>
   KOKKOS_FORCEINLINE_FUNCTION void scalar_pass(const Self& s, int i, Sums& u) const {
     const KernelGradientFactor<D, K> dWdr_over_r{prm.kernel};
-    grid.for_each_neighbour_with(s.x, i, dWdr_over_r, [&](int j, const Vec<D>& r_ij, Real r, Real dW) GEOSPH_INLINE_LAMBDA {
-      const int kind_j = P.kind(j);
-      if (kind_j == int(Kind::Fluid)) return;
-      const Vec<D> gradW = dW * r_ij;
-      if (kind_j == int(Kind::Wall)) {
-        wall_pair(s, j, r_ij, r, gradW, u);
-        return;
-      }
-      if constexpr (!All) {
-        add_tension(s, j, r, gradW, u.acc);
-      } else {
-        const Vec<D> v_ij = s.v - load<D>(P.v, j);
-        u.drho += soil_density_rate(P.m(j), v_ij, gradW);
-        u.vg.add(P.vol(j), -v_ij, r_ij, gradW);
-        Vec<D> f = soil_stress(s.inv_rho, s.sig, P.vol(j), load_tensor(P.sigma, j), gradW);
-        add_tension(s, j, r, gradW, f);
-        f += soil_viscous<false>(s.rho, s.visc, s.s.c_p, P.m(j), P.rho(j), v_ij, r_ij, r, gradW);
-        u.acc += f;
-        ++u.soil_neighbours;
-      }
-    });
+    grid.for_each_neighbour_with(
+        s.x, i, dWdr_over_r, [&](int j, const Vec<D>& r_ij, Real r, Real dW) GEOSPH_INLINE_LAMBDA {
+          const int kind_j = P.kind(j);
+          if (kind_j == int(Kind::Fluid)) return;
+          const Vec<D> gradW = dW * r_ij;
+          if (kind_j == int(Kind::Wall)) {
+            wall_pair(s, j, r_ij, r, gradW, u);
+            return;
+          }
+          if constexpr (!All) {
+            add_tension(s, j, r, gradW, u.acc);
+          } else {
+            const Vec<D> v_ij = s.v - load<D>(P.v, j);
+            u.drho += soil_density_rate(P.m(j), v_ij, gradW);
+            u.vg.add(P.vol(j), -v_ij, r_ij, gradW);
+            Vec<D> f = soil_stress(s.inv_rho, s.sig, P.vol(j), load_tensor(P.sigma, j), gradW);
+            add_tension(s, j, r, gradW, f);
+            f +=
+                soil_viscous<false>(s.rho, s.visc, s.s.c_p, P.m(j), P.rho(j), v_ij, r_ij, r, gradW);
+            u.acc += f;
+            ++u.soil_neighbours;
+          }
+        });
   }
 
   // Particle i from its masked sums (the SIMD rows', or its lane's): the walls' terms and the
@@ -224,7 +239,8 @@ struct SoilRates {
     u.acc[1] = sum[2];
     u.vg.add_terms_2d(sum + 3);
     u.soil_neighbours = int(sum[10]);
-    if (sum[11] > Real(0) || s.tension) scalar_pass<false>(s, i, u);  // walls, or the artificial stress
+    if (sum[11] > Real(0) || s.tension)
+      scalar_pass<false>(s, i, u);  // walls, or the artificial stress
     finish(i, s, u);
   }
 
@@ -233,9 +249,11 @@ struct SoilRates {
     if constexpr (SimdRows) {
       if (grid.has_row(i)) {
         Real sum[N] = {};
-        auto masked = [&](int j, const Vec<D>& r_ij, Real r, bool keep, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
-          lane(s.v, s.rho, s.inv_rho, s.sig.xx, s.sig.yy, s.sig.xy, s.visc, s.s.c_p, j, r_ij, r, keep, c);
-        };
+        auto masked = [&](int j, const Vec<D>& r_ij, Real r, bool keep, Real(&c)[N])
+                          GEOSPH_INLINE_LAMBDA {
+                            lane(s.v, s.rho, s.inv_rho, s.sig.xx, s.sig.yy, s.sig.xy, s.visc,
+                                 s.s.c_p, j, r_ij, r, keep, c);
+                          };
         grid.template sum_row_compact<N, false>(s.x, i, masked, sum);
         finish_from_sums(i, s, sum);
         return;
@@ -265,8 +283,9 @@ struct SoilRates {
         // comes from the soil stress the wall mirrors). Keeping all of it for free-slip, with the
         // slip law only in the wall velocity, went unstable in the at-rest column; dropping the
         // tangential part also drops the wall's share of the normal-stress gradient along the
-        // wall, the likely cause of the at-rest column's few-% excess of sigma_v (docs/validation/soil.md). Friction
-        // is added by the second pass (SoilWallFriction) from the load smoothed over the soil.
+        // wall, the likely cause of the at-rest column's few-% excess of sigma_v
+        // (docs/validation/soil.md). Friction is added by the second pass (SoilWallFriction) from
+        // the load smoothed over the soil.
         const Real g2 = dot(w.grad, w.grad);
         const Vec<D> n = g2 > Real(0) ? (Real(-1) / math::sqrt(g2)) * w.grad : Vec<D>::zero();
         const Real fn = dot(w.acc, n);
@@ -287,7 +306,8 @@ struct SoilRates {
     // stress. The rate takes its start-of-step stress to zero over the step. Without this, a
     // particle thrown off the toe kept the stress it had when contact broke (up to 100x the
     // column's), the wall extrapolated it, and it hovered and bounced over the floor forever.
-    if (u.soil_neighbours == 0 && prm.dt > Real(0)) rate = (Real(-1) / prm.dt) * load_tensor(P.sigma0, i);
+    if (u.soil_neighbours == 0 && prm.dt > Real(0))
+      rate = (Real(-1) / prm.dt) * load_tensor(P.sigma0, i);
     P.drho(i) = u.drho;
     store<D>(P.a, i, acc);
     store_tensor(P.dsigma, i, rate);

@@ -58,7 +58,9 @@ struct SoilLanes {
     const Real* rk;
     const Real* kd;
     int l;
-    KOKKOS_FORCEINLINE_FUNCTION bool is(const Particles<D>&, int, Kind k) const { return kd[l] == Real(int(k)); }
+    KOKKOS_FORCEINLINE_FUNCTION bool is(const Particles<D>&, int, Kind k) const {
+      return kd[l] == Real(int(k));
+    }
     KOKKOS_FORCEINLINE_FUNCTION Real m(const Particles<D>&, int) const { return mk[l]; }
     KOKKOS_FORCEINLINE_FUNCTION Real rho(const Particles<D>&, int) const { return rk[l]; }
     KOKKOS_FORCEINLINE_FUNCTION Real vol(const Particles<D>&, int) const { return t[4 * L + l]; }
@@ -81,7 +83,8 @@ struct SoilLanes {
   static constexpr int C = 32;  // row positions a chunk (the buffers stay on the stack)
   using Chunk = RowLaneChunk<D, W, C>;
 
-  // A block's own state (lane l: particle i0 + l), its sums, and the chunk's fields read one by one.
+  // A block's own state (lane l: particle i0 + l), its sums, and the chunk's fields read one by
+  // one.
   struct Block {
     alignas(64) Real sx[D][L], sv[D][L], srho[L], sinv[L], ssig[3][L];
     alignas(64) Real acc[N][L];
@@ -105,11 +108,13 @@ struct SoilLanes {
       }
       Real c[N];
       // j = -1: the law reads the neighbour only through the source
-      law.template lane<Lanes, true>(v_i, k.srho[l], k.sinv[l], k.ssig[0][l], k.ssig[1][l], k.ssig[2][l], visc, c_p,
-                                     -1, rij, ch.r[q][l], ch.keep(q, l, support2), c, ch.F[q][l],
+      law.template lane<Lanes, true>(v_i, k.srho[l], k.sinv[l], k.ssig[0][l], k.ssig[1][l],
+                                     k.ssig[2][l], visc, c_p, -1, rij, ch.r[q][l],
+                                     ch.keep(q, l, support2), c, ch.F[q][l],
                                      Lanes{ch.t[q][0], k.mk[q], k.rk[q], k.kd[q], l});
 #pragma GCC unroll 16
-      for (int m = 0; m < N; ++m) k.acc[m][l] += c[m];  // (12 sums: GEOSPH_UNROLL's 8 would leave a loop)
+      for (int m = 0; m < N; ++m)
+        k.acc[m][l] += c[m];  // (12 sums: GEOSPH_UNROLL's 8 would leave a loop)
     }
   }
 
@@ -146,7 +151,7 @@ struct SoilLanes {
     const int* kind = P.kind.data();
     const Real* mass = P.m.data();
     const Real* density = P.rho.data();
-    auto fetch = [&](int q, const int (&js)[L]) GEOSPH_INLINE_LAMBDA {
+    auto fetch = [&](int q, const int(&js)[L]) GEOSPH_INLINE_LAMBDA {
       for (int l = 0; l < L; ++l) {
         k.kd[q][l] = Real(kind[js[l]]);
         k.mk[q][l] = mass[js[l]];
@@ -154,8 +159,8 @@ struct SoilLanes {
       }
     };
     auto pairs = [&](const Chunk& ch, int q) GEOSPH_INLINE_LAMBDA { position(k, ch, q); };
-    walk_rows_as_lanes<D, W, C>(law.grid, i0, records.data(), k.sx, KernelGradientFactor<D, K>{law.prm.kernel}, fetch,
-                                pairs);
+    walk_rows_as_lanes<D, W, C>(law.grid, i0, records.data(), k.sx,
+                                KernelGradientFactor<D, K>{law.prm.kernel}, fetch, pairs);
     for (int l = 0; l < L; ++l) {
       Real sum[N];
       for (int m = 0; m < N; ++m) sum[m] = k.acc[m][l];

@@ -47,7 +47,7 @@ void compute_artificial_stress(const Particles<D>& P, const SoilTable& soils) {
 // the usual regularisation (Prakash & Clifton 1993; Cochard & Rice 2000).
 // docs/validation/friction_floor.md.
 struct FrictionRelaxation {
-  static constexpr Real slip_length = Real(2);    // in dp: the load relaxes over this much slip
+  static constexpr Real slip_length = Real(2);     // in dp: the load relaxes over this much slip
   static constexpr Real creep_speed = Real(0.01);  // m/s: so the load also relaxes without sliding
 };
 
@@ -84,13 +84,15 @@ struct SoilWallFriction {
       fn = target;
     } else if (prm.dt > Real(0)) {
       const Real speed = math::sqrt(dot(vs, vs));
-      const Real rate = (speed + FrictionRelaxation::creep_speed) / (FrictionRelaxation::slip_length * prm.dp);
+      const Real rate =
+          (speed + FrictionRelaxation::creep_speed) / (FrictionRelaxation::slip_length * prm.dp);
       fn += math::min(Real(1), prm.dt * rate) * (target - fn);
     }
     P.friction_load(i) = fn;
     const Vec<D> a_i = load<D>(P.a, i);
     Vec<D> u = a_i - dot(a_i, n) * n;  // tangential demand: the other forces ...
-    if (prm.dt > Real(0)) u += (Real(1) / prm.dt) * vs;  // ... and the sliding, stopped over the step
+    if (prm.dt > Real(0))
+      u += (Real(1) / prm.dt) * vs;  // ... and the sliding, stopped over the step
     const Real um = math::sqrt(dot(u, u)), limit = walls(P.mat(w)).friction * fn;
     store<D>(P.a, i, a_i - (um > limit ? limit / um : Real(1)) * u);
   }
@@ -102,15 +104,17 @@ void compute_soil_rates(const Particles<D>& P, const CellGrid<D>& grid, const So
   if (P.soil_end() <= P.soil_begin()) return;
   // Each neighbour's volume once a particle, not once a pair (the same operation: bit-identical).
   auto m = P.m, rho = P.rho, vol = P.vol;
-  Kokkos::parallel_for("geosph::soil::volumes", Kokkos::RangePolicy<>(0, P.soil_end()),
-                       KOKKOS_LAMBDA(int i) { vol(i) = m(i) / rho(i); });
+  Kokkos::parallel_for(
+      "geosph::soil::volumes", Kokkos::RangePolicy<>(0, P.soil_end()),
+      KOKKOS_LAMBDA(int i) { vol(i) = m(i) / rho(i); });
   with_kernel_type(prm.kernel.type, [&](auto kernel) {
     constexpr KernelType K = decltype(kernel)::value;
 #if GEOSPH_SOIL_LANES
     // 2D with a Verlet row for every particle: the SIMD lanes across particles (soil_lanes.hpp)
     if constexpr (D == 2) {
       if (scratch.lanes && grid.rows >= P.n) {
-        scratch.reserve(std::size_t(P.n), std::size_t(P.capacity()), soil_record_width, "geosph::soil_records");
+        scratch.reserve(std::size_t(P.n), std::size_t(P.capacity()), soil_record_width,
+                        "geosph::soil_records");
         fill_soil_records(P, scratch.records);
         constexpr int L = SoilLanes<K>::L;
         Kokkos::parallel_for("geosph::soil::rates_lanes",
@@ -121,17 +125,20 @@ void compute_soil_rates(const Particles<D>& P, const CellGrid<D>& grid, const So
       }
     }
 #endif
-    Kokkos::parallel_for("geosph::soil::rates",
-                         Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.soil_begin(), P.soil_end()),
-                         SoilRates<D, K>{P, grid, soils, walls, prm});
+    Kokkos::parallel_for(
+        "geosph::soil::rates",
+        Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(P.soil_begin(), P.soil_end()),
+        SoilRates<D, K>{P, grid, soils, walls, prm});
   });
 }
 
 template <int D>
-void apply_soil_wall_friction(const Particles<D>& P, const CellGrid<D>& grid, const WallTable& walls,
-                              const SphParams<D>& prm) {
-  if (P.soil_end() <= P.soil_begin() || !prm.friction_walls) return;  // no friction wall: nothing to cap
-  Kokkos::parallel_for("geosph::soil::wall_friction", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
+void apply_soil_wall_friction(const Particles<D>& P, const CellGrid<D>& grid,
+                              const WallTable& walls, const SphParams<D>& prm) {
+  if (P.soil_end() <= P.soil_begin() || !prm.friction_walls)
+    return;  // no friction wall: nothing to cap
+  Kokkos::parallel_for("geosph::soil::wall_friction",
+                       Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
                        SoilWallFriction<D>{P, grid, walls, prm});
 }
 

@@ -30,7 +30,7 @@ void compute_soil_rates(const Particles<D>& P, const CellGrid<D>& grid, const So
                         const WallTable& walls, const SphParams<D>& prm, SoilScratch& scratch);
 
 template <int D>
-void apply_soil_wall_friction(const Particles<D>& P, const CellGrid<D>& grid, const WallTable& walls,
-                              const SphParams<D>& prm);
+void apply_soil_wall_friction(const Particles<D>& P, const CellGrid<D>& grid,
+                              const WallTable& walls, const SphParams<D>& prm);
 
 }  // namespace geosph

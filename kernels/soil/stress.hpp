@@ -51,10 +51,12 @@ KOKKOS_FORCEINLINE_FUNCTION SymTensor operator*(Real k, const SymTensor& a) {
 }
 
 // Row i of a View<Real*[6]> as a tensor, and back.
-template <class V> KOKKOS_FORCEINLINE_FUNCTION SymTensor load_tensor(const V& v, int i) {
+template <class V>
+KOKKOS_FORCEINLINE_FUNCTION SymTensor load_tensor(const V& v, int i) {
   return {v(i, 0), v(i, 1), v(i, 2), v(i, 3), v(i, 4), v(i, 5)};
 }
-template <class V> KOKKOS_FORCEINLINE_FUNCTION void store_tensor(const V& v, int i, const SymTensor& s) {
+template <class V>
+KOKKOS_FORCEINLINE_FUNCTION void store_tensor(const V& v, int i, const SymTensor& s) {
   v(i, 0) = s.xx;
   v(i, 1) = s.yy;
   v(i, 2) = s.zz;

@@ -11,15 +11,17 @@
 namespace geosph {
 
 template <int D>
-KOKKOS_FORCEINLINE_FUNCTION Vec<D> stress_acceleration(Real m_over_rho_ij, const SymTensor& sigma_sum,
-                                                  const Vec<D>& gradW) {
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> stress_acceleration(Real m_over_rho_ij,
+                                                       const SymTensor& sigma_sum,
+                                                       const Vec<D>& gradW) {
   return m_over_rho_ij * apply<D>(sigma_sum, gradW);
 }
 
 // f_ij^n (R_i + R_j) . grad W m_j; zero (and no pow) when neither particle is in tension.
 template <int D>
-KOKKOS_FORCEINLINE_FUNCTION Vec<D> artificial_stress_acceleration(Real m_j, const SymTensor& R_sum, Real f_ij,
-                                                             Real n, const Vec<D>& gradW) {
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> artificial_stress_acceleration(Real m_j, const SymTensor& R_sum,
+                                                                  Real f_ij, Real n,
+                                                                  const Vec<D>& gradW) {
   const Real fn = math::pow(f_ij, n);
   return (m_j * fn) * apply<D>(R_sum, gradW);
 }

@@ -27,7 +27,8 @@ struct VelocityGradientSum {
   }
 
   // One neighbour: V_j its volume, v_ji = v_j - v_i, r_ij = x_i - x_j.
-  KOKKOS_FORCEINLINE_FUNCTION void add(Real V_j, const Vec<D>& v_ji, const Vec<D>& r_ij, const Vec<D>& gradW) {
+  KOKKOS_FORCEINLINE_FUNCTION void add(Real V_j, const Vec<D>& v_ji, const Vec<D>& r_ij,
+                                       const Vec<D>& gradW) {
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) {
         G[a][b] += V_j * v_ji[a] * gradW[b];
@@ -41,11 +42,12 @@ struct VelocityGradientSum {
     Real t[7];
   };
   // (vectors by value: a reference into a SIMD loop's lane kept it from vectorising)
-  KOKKOS_FORCEINLINE_FUNCTION static Terms2D terms_2d(Real V_j, Vec<D> v_ji, Vec<D> r_ij, Vec<D> gradW) {
+  KOKKOS_FORCEINLINE_FUNCTION static Terms2D terms_2d(Real V_j, Vec<D> v_ji, Vec<D> r_ij,
+                                                      Vec<D> gradW) {
     static_assert(D == 2, "2D terms");
     const Real vx = V_j * v_ji[0], vy = V_j * v_ji[1], rx = V_j * r_ij[0], ry = V_j * r_ij[1];
-    return {{vx * gradW[0], vx * gradW[1], vy * gradW[0], vy * gradW[1], -rx * gradW[0], -ry * gradW[1],
-             -rx * gradW[1]}};
+    return {{vx * gradW[0], vx * gradW[1], vy * gradW[0], vy * gradW[1], -rx * gradW[0],
+             -ry * gradW[1], -rx * gradW[1]}};
   }
 
   // Adds the sums of terms_2d's terms.
@@ -83,7 +85,9 @@ struct VelocityGradientSum {
     return out;
   }
 
-  KOKKOS_INLINE_FUNCTION bool invert(Real (&Minv)[D][D]) const { return invert_moment_matrix<D>(M, Minv); }
+  KOKKOS_INLINE_FUNCTION bool invert(Real (&Minv)[D][D]) const {
+    return invert_moment_matrix<D>(M, Minv);
+  }
 };
 
 }  // namespace geosph

@@ -21,14 +21,15 @@ struct WallContact {
 };
 
 template <int D>
-KOKKOS_FORCEINLINE_FUNCTION Vec<D> wall_contact_acceleration(Real dp, Real c_p, const Vec<D>& r_ij, Real r,
-                                                        const Vec<D>& v_ij) {
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> wall_contact_acceleration(Real dp, Real c_p, const Vec<D>& r_ij,
+                                                             Real r, const Vec<D>& v_ij) {
   const Real rc = WallContact::reach * dp;
   if (!(r < rc) || !(r > Real(0))) return Vec<D>::zero();
   const Real omega = c_p / dp;
   const Real inv_r = Real(1) / r;
   const Real vn = dot(v_ij, r_ij) * inv_r;
-  const Real an = math::max(omega * omega * (rc - r) - Real(2) * WallContact::zeta * omega * vn, Real(0));
+  const Real an =
+      math::max(omega * omega * (rc - r) - Real(2) * WallContact::zeta * omega * vn, Real(0));
   return (an * inv_r) * r_ij;
 }
 

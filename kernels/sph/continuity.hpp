@@ -5,7 +5,8 @@
 namespace geosph {
 
 template <int D>
-KOKKOS_FORCEINLINE_FUNCTION Real continuity_term(Real m_j, const Vec<D>& v_ij, const Vec<D>& gradW) {
+KOKKOS_FORCEINLINE_FUNCTION Real continuity_term(Real m_j, const Vec<D>& v_ij,
+                                                 const Vec<D>& gradW) {
   return m_j * dot(v_ij, gradW);
 }
 

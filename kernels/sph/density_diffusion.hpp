@@ -14,8 +14,8 @@ namespace geosph {
 
 // Per-particle constants of the term, computed once outside the neighbour loop.
 struct DiffusionCoefficients {
-  Real scale;       // -2 delta h c0
-  Real hydrostatic; // rho0 / c0^2 for Fourtakas, 0 for Molteni
+  Real scale;        // -2 delta h c0
+  Real hydrostatic;  // rho0 / c0^2 for Fourtakas, 0 for Molteni
 };
 
 template <int D>

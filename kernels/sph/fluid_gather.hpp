@@ -40,13 +40,21 @@ struct FluidRates {
 
   // The neighbour's fields from the particle Views.
   struct Views {
-    KOKKOS_FORCEINLINE_FUNCTION bool is(const Particles<D>& P, int j, Kind k) const { return P.kind(j) == int(k); }
+    KOKKOS_FORCEINLINE_FUNCTION bool is(const Particles<D>& P, int j, Kind k) const {
+      return P.kind(j) == int(k);
+    }
     KOKKOS_FORCEINLINE_FUNCTION Real m(const Particles<D>& P, int j) const { return P.m(j); }
-    KOKKOS_FORCEINLINE_FUNCTION Real porosity(const Particles<D>& P, int j) const { return P.porosity(j); }
+    KOKKOS_FORCEINLINE_FUNCTION Real porosity(const Particles<D>& P, int j) const {
+      return P.porosity(j);
+    }
     KOKKOS_FORCEINLINE_FUNCTION Real rho(const Particles<D>& P, int j) const { return P.rho(j); }
     KOKKOS_FORCEINLINE_FUNCTION Real p(const Particles<D>& P, int j) const { return P.p(j); }
-    KOKKOS_FORCEINLINE_FUNCTION Vec<D> v(const Particles<D>& P, int j) const { return load<D>(P.v, j); }
-    KOKKOS_FORCEINLINE_FUNCTION Vec<D> vg(const Particles<D>& P, int j) const { return load<D>(P.vg, j); }
+    KOKKOS_FORCEINLINE_FUNCTION Vec<D> v(const Particles<D>& P, int j) const {
+      return load<D>(P.v, j);
+    }
+    KOKKOS_FORCEINLINE_FUNCTION Vec<D> vg(const Particles<D>& P, int j) const {
+      return load<D>(P.vg, j);
+    }
   };
 
   // Summed terms: the density rate, the acceleration and (porous) its pressure part.
@@ -63,7 +71,8 @@ struct FluidRates {
   // lanes across particles read a block's transposed records, fluid_lanes.hpp).
   template <bool Masked, class Src = Views, bool GivenF = !Masked>
   KOKKOS_FORCEINLINE_FUNCTION void pair(const Self& s, int j, const Vec<D>& r_ij, Real r, bool keep,
-                                        Real (&c)[N], Real F_given = Real(0), const Src& src = Src{}) const {
+                                        Real (&c)[N], Real F_given = Real(0),
+                                        const Src& src = Src{}) const {
     const int mat_j = OneFluid ? s.mat : P.mat(j);
     const bool wall = src.is(P, j, Kind::Wall), fluid = src.is(P, j, Kind::Fluid);
     Real F = GivenF ? F_given : prm.kernel.template dWdr_over_r_as<K>(r);
@@ -90,8 +99,10 @@ struct FluidRates {
     }
     // water away from soil has n = 1 exactly: the branch skips a division a pair there (same value)
     const Real t = Porous ? s.n * density_diffusion_term(s.diff, prm.gravity, s.rho_true,
-                                                          n_j == Real(1) ? rho_j : rho_j / n_j, m_j * inv_rho_j, r_ij, F)
-                          : density_diffusion_term(s.diff, prm.gravity, s.rho, rho_j, m_j * inv_rho_j, r_ij, F);
+                                                         n_j == Real(1) ? rho_j : rho_j / n_j,
+                                                         m_j * inv_rho_j, r_ij, F)
+                          : density_diffusion_term(s.diff, prm.gravity, s.rho, rho_j,
+                                                   m_j * inv_rho_j, r_ij, F);
     const Real t_on = prm.diffusion == DensityDiffusion::None ? Real(0) : t;
     d += wall ? Real(0) : t_on;
     const Vec<D> ap = pressure_acceleration(m_j, s.p, src.p(P, j), s.inv_rho * inv_rho_j, gradW);
@@ -103,8 +114,9 @@ struct FluidRates {
     } else {
       for (int a = 0; a < D; ++a) vg_j[a] = wall ? P.vg(j, a) : v_j[a];
     }
-    const Vec<D> av = viscous_acceleration<D, true>(prm, m_j, Real(0.5) * (s.f.c0 + c_j), Real(0.5) * (s.rho + rho_j),
-                                           s.v - vg_j, r_ij, r, gradW);
+    const Vec<D> av =
+        viscous_acceleration<D, true>(prm, m_j, Real(0.5) * (s.f.c0 + c_j),
+                                      Real(0.5) * (s.rho + rho_j), s.v - vg_j, r_ij, r, gradW);
     c[0] = d;
     GEOSPH_UNROLL
     for (int a = 0; a < D; ++a) {
@@ -127,16 +139,15 @@ struct FluidRates {
     s.rho_true = s.rho / s.n;
     Real sum[N] = {};
     for (int a = 0; a < D; ++a) sum[1 + a] = prm.gravity[a];
-    auto masked = [&](int j, const Vec<D>& r_ij, Real r, bool keep, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
-      pair<true>(s, j, r_ij, r, keep, c);
-    };
-    auto branchy = [&](int j, const Vec<D>& r_ij, Real r, Real F, Real (&c)[N]) GEOSPH_INLINE_LAMBDA {
-      pair<false>(s, j, r_ij, r, true, c, F);
-    };
+    auto masked = [&](int j, const Vec<D>& r_ij, Real r, bool keep, Real(&c)[N])
+                      GEOSPH_INLINE_LAMBDA { pair<true>(s, j, r_ij, r, keep, c); };
+    auto branchy = [&](int j, const Vec<D>& r_ij, Real r, Real F, Real(&c)[N])
+                       GEOSPH_INLINE_LAMBDA { pair<false>(s, j, r_ij, r, true, c, F); };
     const KernelGradientFactor<D, K> dWdr_over_r{prm.kernel};
     // the porous law does not vectorise (GCC 12 makes the porosity read a masked load it cannot
     // emulate): its rows take the scalar loop
-    grid.template sum_over_neighbours<N, false, !Porous && CellGrid<D>::simd_rows>(s.x, i, masked, branchy, sum, dWdr_over_r);
+    grid.template sum_over_neighbours<N, false, !Porous && CellGrid<D>::simd_rows>(
+        s.x, i, masked, branchy, sum, dWdr_over_r);
     P.drho(i) = sum[0];
     Vec<D> acc;
     for (int a = 0; a < D; ++a) acc[a] = sum[1 + a];

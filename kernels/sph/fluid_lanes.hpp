@@ -85,7 +85,9 @@ struct FluidLanes {
     KOKKOS_FORCEINLINE_FUNCTION bool is(const Particles<D>&, int, Kind k) const {
       return (D == 2 ? kd[l] : t2[4 * L + l]) == Real(int(k));
     }
-    KOKKOS_FORCEINLINE_FUNCTION Real m(const Particles<D>&, int) const { return D == 2 ? mk[l] : t2[3 * L + l]; }
+    KOKKOS_FORCEINLINE_FUNCTION Real m(const Particles<D>&, int) const {
+      return D == 2 ? mk[l] : t2[3 * L + l];
+    }
     KOKKOS_FORCEINLINE_FUNCTION Real rho(const Particles<D>&, int) const { return t[6 * L + l]; }
     KOKKOS_FORCEINLINE_FUNCTION Real p(const Particles<D>&, int) const { return t[7 * L + l]; }
     KOKKOS_FORCEINLINE_FUNCTION Vec<D> v(const Particles<D>&, int) const { return field(t, D); }
@@ -135,7 +137,7 @@ struct FluidLanes {
     constexpr int C = D == 2 ? 32 : 16;  // row positions a chunk (the buffers stay on the stack)
     constexpr int B = W / 8;             // record blocks
     alignas(64) Real mk[C][L], kd[C][L], pn[C][L];
-    auto fetch = [&](int q, const int (&js)[L]) GEOSPH_INLINE_LAMBDA {
+    auto fetch = [&](int q, const int(&js)[L]) GEOSPH_INLINE_LAMBDA {
       if constexpr (D == 2) {
         for (int l = 0; l < L; ++l) {
           kd[q][l] = Real(kind[js[l]]);
@@ -166,13 +168,15 @@ struct FluidLanes {
         }
         Real c[N];
         // j = -1: with one fluid the law reads the neighbour only through the source
-        law.template pair<true, Lanes, true>(s, -1, rij, ch.r[q][l], ch.keep(q, l, radius2), c, ch.F[q][l],
-                                             Lanes{ch.t[q][0], ch.t[q][B - 1], mk[q], kd[q], pn[q], l});
+        law.template pair<true, Lanes, true>(
+            s, -1, rij, ch.r[q][l], ch.keep(q, l, radius2), c, ch.F[q][l],
+            Lanes{ch.t[q][0], ch.t[q][B - 1], mk[q], kd[q], pn[q], l});
         GEOSPH_UNROLL
         for (int m = 0; m < N; ++m) acc[m][l] += c[m];
       }
     };
-    walk_rows_as_lanes<D, W, C>(grid, i0, records.data(), sx, KernelGradientFactor<D, K>{law.prm.kernel}, fetch, pairs);
+    walk_rows_as_lanes<D, W, C>(grid, i0, records.data(), sx,
+                                KernelGradientFactor<D, K>{law.prm.kernel}, fetch, pairs);
     for (int l = 0; l < L; ++l) {
       const int i = i0 + l;
       P.drho(i) = acc[0][l];

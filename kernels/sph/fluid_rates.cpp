@@ -10,9 +10,10 @@ namespace geosph {
 // Whether the water gather runs as SIMD lanes across particles (sph/fluid_lanes.hpp): host
 // AVX-512 in double, one fluid without sieve walls, and a Verlet row for every particle.
 template <int D>
-bool fluid_lanes(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids, const SphParams<D>& prm,
-                 const FluidScratch& scratch) {
-  return GEOSPH_FLUID_LANES && scratch.lanes && fluids.extent(0) == 1 && !prm.sieve_walls && grid.rows >= P.n;
+bool fluid_lanes(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids,
+                 const SphParams<D>& prm, const FluidScratch& scratch) {
+  return GEOSPH_FLUID_LANES && scratch.lanes && fluids.extent(0) == 1 && !prm.sieve_walls &&
+         grid.rows >= P.n;
 }
 
 #if GEOSPH_FLUID_LANES
@@ -25,7 +26,8 @@ void launch_fluid_lanes(const Particles<D>& P, const CellGrid<D>& grid, const Fl
   with_kernel_type(prm.kernel.type, [&](auto kernel) {
     constexpr KernelType K = decltype(kernel)::value;
     constexpr int L = FluidLanes<D, false, K>::L;
-    const Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>> blocks(0, (P.fluid_end() - P.fluid_begin() + L - 1) / L);
+    const Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>> blocks(
+        0, (P.fluid_end() - P.fluid_begin() + L - 1) / L);
     if (P.coupling_fields)
       Kokkos::parallel_for("geosph::sph::fluid_rates_porous_lanes", blocks,
                            FluidLanes<D, true, K>{{P, grid, fluids, walls, prm}, scratch.records});
@@ -48,16 +50,19 @@ void compute_fluid_rates(const Particles<D>& P, const CellGrid<D>& grid, const F
 #endif
   // Dynamic schedule: work per particle varies (free surface, walls); results do not depend on it
   // because each particle writes only itself.
-  const Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>> range(P.fluid_begin(), P.fluid_end());
+  const Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>> range(P.fluid_begin(),
+                                                                     P.fluid_end());
   with_kernel_type(prm.kernel.type, [&](auto kernel) {
     constexpr KernelType K = decltype(kernel)::value;
     if (P.coupling_fields)
-      Kokkos::parallel_for("geosph::sph::fluid_rates_porous", range, FluidRates<D, true, false, K>{P, grid, fluids, walls, prm});
+      Kokkos::parallel_for("geosph::sph::fluid_rates_porous", range,
+                           FluidRates<D, true, false, K>{P, grid, fluids, walls, prm});
     else if (fluids.extent(0) == 1 && !prm.sieve_walls)
       Kokkos::parallel_for("geosph::sph::fluid_rates_one_fluid", range,
                            FluidRates<D, false, true, K>{P, grid, fluids, walls, prm});
     else
-      Kokkos::parallel_for("geosph::sph::fluid_rates", range, FluidRates<D, false, false, K>{P, grid, fluids, walls, prm});
+      Kokkos::parallel_for("geosph::sph::fluid_rates", range,
+                           FluidRates<D, false, false, K>{P, grid, fluids, walls, prm});
   });
 }
 

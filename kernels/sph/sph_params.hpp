@@ -18,14 +18,16 @@ struct SphParams {
   Real eta2 = 0;   // 0.01 h^2, keeps mu_ij finite as r -> 0
   DensityDiffusion diffusion = DensityDiffusion::None;
   bool sieve_walls = false;  // some wall material is a sieve (the water's passes skip those walls)
-  Real delta = 0;  // delta-SPH coefficient
+  Real delta = 0;            // delta-SPH coefficient
   // soil
-  Real dp = 1;                     // initial particle spacing (the soil walls' contact distance)
-  bool friction_walls = false;     // some wall is a Coulomb-friction wall (the soil's friction pass runs)
-  Real W_dp = 1;                   // W at the initial spacing: f_ij = W(r_ij) / W(dp) (artificial stress)
-  bool gradient_correction = true; // velocity gradient with the kernel-gradient correction (Bonet & Lok 1999)
-  Real damping = 0;                // 1/s: soil acceleration -= damping v (gravity-ramp initialisation)
-  Real dt = 0;                     // the step being taken (Coulomb friction at soil walls); 0 at start
+  Real dp = 1;  // initial particle spacing (the soil walls' contact distance)
+  bool friction_walls =
+      false;      // some wall is a Coulomb-friction wall (the soil's friction pass runs)
+  Real W_dp = 1;  // W at the initial spacing: f_ij = W(r_ij) / W(dp) (artificial stress)
+  bool gradient_correction =
+      true;          // velocity gradient with the kernel-gradient correction (Bonet & Lok 1999)
+  Real damping = 0;  // 1/s: soil acceleration -= damping v (gravity-ramp initialisation)
+  Real dt = 0;       // the step being taken (Coulomb friction at soil walls); 0 at start
 };
 
 static_assert(std::is_trivially_copyable<SphParams<2>>::value, "device struct must be POD");

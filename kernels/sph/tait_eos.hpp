@@ -19,7 +19,8 @@ KOKKOS_INLINE_FUNCTION Real integer_power(Real x, int n) {
 
 KOKKOS_INLINE_FUNCTION Real tait_pressure(const FluidMaterial& f, Real rho) {
   const Real ratio = rho / f.rho0;
-  const Real power = f.gamma_int > 0 ? integer_power(ratio, f.gamma_int) : math::pow(ratio, f.gamma);
+  const Real power =
+      f.gamma_int > 0 ? integer_power(ratio, f.gamma_int) : math::pow(ratio, f.gamma);
   return f.B * (power - Real(1));
 }
 

@@ -1,11 +1,11 @@
 #include "case/case.hpp"
 
+#include <toml++/toml.h>
+
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
-
-#include <toml++/toml.h>
 
 #include "case/dem_case.hpp"
 #include "case/expression.hpp"
@@ -24,7 +24,8 @@ namespace {
 
 // Applies one "a.b.c=value" override to the parsed document. The value is read as TOML
 // (numbers, booleans, arrays, quoted strings); anything else is taken as a bare string.
-void apply_override(toml::table& doc, const std::string& assignment, std::set<std::string>& from_cli) {
+void apply_override(toml::table& doc, const std::string& assignment,
+                    std::set<std::string>& from_cli) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set " + assignment + ": expected KEY=VALUE, e.g. --set time.end=0.5");
@@ -41,7 +42,8 @@ void apply_override(toml::table& doc, const std::string& assignment, std::set<st
   std::size_t start = 0;
   for (;;) {
     const auto dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string part =
+        key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     if (part.empty()) throw InputError("--set " + assignment + ": empty part in key '" + key + "'");
     if (dot == std::string::npos) {
       t->insert_or_assign(part, std::move(*value));
@@ -72,8 +74,9 @@ void read_viscosity(Section& s, double& alpha, double& beta) {
 void read_elastic(Section& m, SoilSpec& s, bool film) {
   s.E = m.number("E");
   if (!(s.E > 0))
-    m.fail("E", film ? "the layer's Young's modulus must be > 0 (Pa; with nu it sets its bulk modulus)"
-                     : "Young's modulus must be > 0 (Pa)");
+    m.fail("E",
+           film ? "the layer's Young's modulus must be > 0 (Pa; with nu it sets its bulk modulus)"
+                : "Young's modulus must be > 0 (Pa)");
   s.nu = film ? m.number("nu", 0.3) : m.number("nu");
   if (!(s.nu >= 0 && s.nu < 0.5)) m.fail("nu", "Poisson's ratio must lie in [0, 0.5)");
   s.as_epsilon = m.number("artificial_stress", 0.5);
@@ -82,8 +85,9 @@ void read_elastic(Section& m, SoilSpec& s, bool film) {
 
 void read_soil(Section& m, Case& c, SoilSpec& s) {
   if (m.has("grain_density") && m.has("density"))
-    m.fail("density", "give density (dry soil) or grain_density with porosity (density = (1 - porosity) "
-                      "grain_density), not both");
+    m.fail("density",
+           "give density (dry soil) or grain_density with porosity (density = (1 - porosity) "
+           "grain_density), not both");
   if (!m.has("grain_density")) {
     s.density = m.number("density");
     if (!(s.density > 0)) m.fail("density", "must be > 0 (kg/m^3)");
@@ -95,9 +99,13 @@ void read_soil(Section& m, Case& c, SoilSpec& s) {
   if (!(s.psi >= 0 && s.psi <= s.phi)) m.fail("psi", "dilatancy angle in degrees, in [0, phi]");
   s.c = m.number("c", 0.0);
   if (!(s.c >= 0)) m.fail("c", "cohesion must be >= 0 (Pa)");
-  if (s.phi == 0 && s.c == 0) m.fail("c", "phi = 0 needs a cohesion c > 0 (else the soil has no strength; a layer meant to have none, a water film, is model = \"film\")");
+  if (s.phi == 0 && s.c == 0)
+    m.fail("c",
+           "phi = 0 needs a cohesion c > 0 (else the soil has no strength; a layer meant to have "
+           "none, a water film, is model = \"film\")");
   s.cone = m.text("cone", c.dimension == 2 ? "plane_strain" : "compression");
-  if (s.cone != "plane_strain" && s.cone != "compression" && s.cone != "extension" && s.cone != "inscribed")
+  if (s.cone != "plane_strain" && s.cone != "compression" && s.cone != "extension" &&
+      s.cone != "inscribed")
     m.fail("cone", "must be \"plane_strain\", \"compression\", \"extension\" or \"inscribed\"");
   s.as_n = m.number("artificial_stress_n", 2.55);
   if (!(s.as_n > 0)) m.fail("artificial_stress_n", "must be > 0");
@@ -116,7 +124,8 @@ void read_soil(Section& m, Case& c, SoilSpec& s) {
     if (!(s.grain_diameter > 0)) m.fail("grain_diameter", "must be > 0 (m)");
   }
   if (m.has("permeability") && m.has("hydraulic_conductivity"))
-    m.fail("hydraulic_conductivity", "give permeability (m^2) or hydraulic_conductivity (m/s), not both");
+    m.fail("hydraulic_conductivity",
+           "give permeability (m^2) or hydraulic_conductivity (m/s), not both");
   if (m.has("permeability")) {
     s.permeability = m.number("permeability");
     if (!(s.permeability > 0)) m.fail("permeability", "must be > 0 (intrinsic, m^2)");
@@ -156,7 +165,8 @@ void read_materials(Section& root, Case& c) {
   std::vector<std::string> fluid_names;  // pass 1: walls may name any fluid
   for (const auto& name : names) {
     const std::string model = mats.peek_text(name, "model");
-    if (model == "tait") fluid_names.push_back(name);
+    if (model == "tait")
+      fluid_names.push_back(name);
     else if (model != "wall" && model != "drucker_prager" && model != "film" && model != "grain") {
       Section m = mats.table(name);
       m.text("model");  // missing or not a string: says so
@@ -194,10 +204,15 @@ void read_materials(Section& root, Case& c) {
       WallSpec w;
       w.name = name;
       const std::string slip = m.text("boundary", "no_slip");
-      if (slip == "no_slip") w.slip = Slip::NoSlip;
-      else if (slip == "free_slip") w.slip = Slip::FreeSlip;
-      else if (slip == "friction") w.slip = Slip::Friction;
-      else m.fail("boundary", "must be \"no_slip\", \"free_slip\" or \"friction\", not '" + slip + "'");
+      if (slip == "no_slip")
+        w.slip = Slip::NoSlip;
+      else if (slip == "free_slip")
+        w.slip = Slip::FreeSlip;
+      else if (slip == "friction")
+        w.slip = Slip::Friction;
+      else
+        m.fail("boundary",
+               "must be \"no_slip\", \"free_slip\" or \"friction\", not '" + slip + "'");
       if (w.slip == Slip::Friction) {
         w.friction = m.number("friction");
         if (!(w.friction >= 0)) m.fail("friction", "the Coulomb coefficient must be >= 0");
@@ -205,16 +220,24 @@ void read_materials(Section& root, Case& c) {
       if (m.has("blocks")) {
         bool soil = false, water = false;
         for (const auto& b : m.texts("blocks")) {
-          if (b == "soil") soil = true;
-          else if (b == "water") water = true;
-          else m.fail("blocks", "lists what the wall stops: \"soil\" and/or \"water\", not '" + b + "'");
+          if (b == "soil")
+            soil = true;
+          else if (b == "water")
+            water = true;
+          else
+            m.fail("blocks",
+                   "lists what the wall stops: \"soil\" and/or \"water\", not '" + b + "'");
         }
-        if (!soil) m.fail("blocks", "a wall that lets soil through is not supported: give [\"soil\"] (a sieve) or [\"soil\", \"water\"]");
+        if (!soil)
+          m.fail("blocks",
+                 "a wall that lets soil through is not supported: give [\"soil\"] (a sieve) or "
+                 "[\"soil\", \"water\"]");
         w.sieve = !water;
       }
       w.fluid = -1;
       if (!fluid_names.empty() || m.has("fluid")) {
-        const std::string fluid = m.text("fluid", fluid_names.empty() ? std::string() : fluid_names[0]);
+        const std::string fluid =
+            m.text("fluid", fluid_names.empty() ? std::string() : fluid_names[0]);
         for (std::size_t k = 0; k < fluid_names.size(); ++k)
           if (fluid_names[k] == fluid) w.fluid = int(k);
         if (w.fluid < 0) m.fail("fluid", "names no fluid material ('" + fluid + "')");
@@ -227,7 +250,8 @@ void read_materials(Section& root, Case& c) {
   }
   mats.finish();
   if (c.fluids.empty() && c.soils.empty() && c.dem.materials.empty())
-    mats.fail_section("needs at least one material with model = \"tait\", \"drucker_prager\" or \"grain\"");
+    mats.fail_section(
+        "needs at least one material with model = \"tait\", \"drucker_prager\" or \"grain\"");
 }
 
 int material_index(Section& s, const Case& c, const std::string& kind) {
@@ -240,13 +264,16 @@ int material_index(Section& s, const Case& c, const std::string& kind) {
   const int k = kind == "wall" ? find(c.walls) : kind == "soil" ? find(c.soils) : find(c.fluids);
   if (k < 0)
     s.fail("material", "'" + name + "' is not a " + kind + " material in [materials] (" +
-                           (kind == "wall" ? "model = \"wall\"" : kind == "soil" ? "model = \"drucker_prager\""
-                                                                              : "model = \"tait\"") + ")");
+                           (kind == "wall"   ? "model = \"wall\""
+                            : kind == "soil" ? "model = \"drucker_prager\""
+                                             : "model = \"tait\"") +
+                           ")");
   return k;
 }
 
 // A sloping ground surface on the plain lattice is a staircase (one row per dp / slope), and the
-// settled stress under each step carries a pattern that sections read (docs/validation/water_film.md).
+// settled stress under each step carries a pattern that sections read
+// (docs/validation/water_film.md).
 void read_lattice(Section& root, Case& c) {
   if (!root.has("lattice")) return;
   Section l = root.table("lattice");
@@ -268,8 +295,10 @@ void read_geometry(Section& root, Case& c) {
     s.name = name;
     s.type = r.text("type");
     if (s.type == "plane" || s.type == "box_walls") {  // analytic walls of the grains
-      if (s.type == "plane") read_grain_wall(r, c, name);
-      else read_grain_box(r, c, name);
+      if (s.type == "plane")
+        read_grain_wall(r, c, name);
+      else
+        read_grain_box(r, c, name);
       r.finish();
       continue;
     }
@@ -301,7 +330,8 @@ void read_geometry(Section& root, Case& c) {
       if (s.points.size() < 3) r.fail("points", "a polygon needs at least 3 points");
       if (r.has("origin")) s.origin = r.numbers("origin", 2);
     } else {
-      r.fail("type", "unknown region type '" + s.type + "' (known: box, polygon, tank, plane, box_walls)");
+      r.fail("type",
+             "unknown region type '" + s.type + "' (known: box, polygon, tank, plane, box_walls)");
     }
     if (!s.is_wall && !s.is_soil) s.hydrostatic = r.boolean("hydrostatic", true);
     c.regions.push_back(s);
@@ -327,15 +357,18 @@ void read_probes(Section& root, Case& c) {
         s.grains = true;
         return false;
       }
-      if (k != "fluid" && k != "soil") p.fail("kind", "must be \"fluid\" or \"soil\" (\"grains\" for kinetic_energy)");
-      if (c.dem.active) p.fail("type", "'" + type + "' probes SPH particles, and the case holds grains");
+      if (k != "fluid" && k != "soil")
+        p.fail("kind", "must be \"fluid\" or \"soil\" (\"grains\" for kinetic_energy)");
+      if (c.dem.active)
+        p.fail("type", "'" + type + "' probes SPH particles, and the case holds grains");
       if (k == "soil" && c.soils.empty()) p.fail("kind", "the case has no soil material");
       return k == "soil";
     };
     auto read_min_fill = [&]() {  // soil fronts and energies: only the bulk of the soil
       if (!s.soil) return;
       s.min_fill = p.number("min_fill", 0.0);
-      if (!(s.min_fill >= 0 && s.min_fill < 1)) p.fail("min_fill", "must lie in [0, 1) (0 = every particle)");
+      if (!(s.min_fill >= 0 && s.min_fill < 1))
+        p.fail("min_fill", "must lie in [0, 1) (0 = every particle)");
     };
     if (type == "pressure") {
       s.type = ProbeType::Pressure;
@@ -365,10 +398,13 @@ void read_probes(Section& root, Case& c) {
       s.window = p.number("window", 0.0);
       if (thick) {
         if (!s.soil) p.fail("min_thickness", "needs kind = \"soil\"");
-        if (s.min_fill > 0) p.fail("min_thickness", "give either min_fill or min_thickness, not both");
-        if (s.axis == c.dimension - 1) p.fail("axis", "a front at a thickness runs along a horizontal axis");
+        if (s.min_fill > 0)
+          p.fail("min_thickness", "give either min_fill or min_thickness, not both");
+        if (s.axis == c.dimension - 1)
+          p.fail("axis", "a front at a thickness runs along a horizontal axis");
         if (!(s.min_thickness > 0)) p.fail("min_thickness", "must be > 0 (m)");
-        if (!has_window) p.fail("window", "missing: the length (m) along the axis the thickness is averaged over");
+        if (!has_window)
+          p.fail("window", "missing: the length (m) along the axis the thickness is averaged over");
         if (!(s.window > 0)) p.fail("window", "must be > 0 (m)");
       } else if (has_window) {
         p.fail("window", "only used with min_thickness");
@@ -382,20 +418,25 @@ void read_probes(Section& root, Case& c) {
       s.soil = of_kind();
     } else if (type == "displacement") {
       s.type = ProbeType::Displacement;
-      if (c.soils.empty()) p.fail("type", "displacement probes follow soil particles, and the case has no soil");
+      if (c.soils.empty())
+        p.fail("type", "displacement probes follow soil particles, and the case has no soil");
       s.soil = true;
       s.axis = p.integer("axis", 0);
       if (s.axis < 0 || s.axis >= c.dimension) p.fail("axis", "must be 0 .. dimension - 1");
       if (p.has("material")) s.material = material_index(p, c, "soil");
-      s.box_min = p.has("min") ? p.numbers("min", c.dimension) : std::vector<double>(c.dimension, -1e300);
-      s.box_max = p.has("max") ? p.numbers("max", c.dimension) : std::vector<double>(c.dimension, 1e300);
+      s.box_min =
+          p.has("min") ? p.numbers("min", c.dimension) : std::vector<double>(c.dimension, -1e300);
+      s.box_max =
+          p.has("max") ? p.numbers("max", c.dimension) : std::vector<double>(c.dimension, 1e300);
       for (int a = 0; a < c.dimension; ++a)
         if (!(s.box_min[a] < s.box_max[a])) p.fail("max", "must exceed min on every axis");
     } else if (!read_grain_probe(p, type, c, s)) {
-      p.fail("type", "unknown probe type '" + type +
-                         "' (known: pressure, stress, surface, gauge, front, kinetic_energy, volume, displacement; for "
-                         "grains kinetic_energy, rotational_energy, contacts, wall_contacts, coordination, "
-                         "unbalanced_force, wall_stress, box_length, love_weber_stress, fabric, porosity)");
+      p.fail("type",
+             "unknown probe type '" + type +
+                 "' (known: pressure, stress, surface, gauge, front, kinetic_energy, volume, "
+                 "displacement; for "
+                 "grains kinetic_energy, rotational_energy, contacts, wall_contacts, coordination, "
+                 "unbalanced_force, wall_stress, box_length, love_weber_stress, fabric, porosity)");
     }
     s.extremes = p.boolean("extremes", false);
     s.has_reference = p.has("reference");
@@ -431,7 +472,8 @@ void read_motions(Section& root, Case& c) {
       const bool vel = m.has("velocity"), acc = m.has("acceleration");
       if (vel == acc)
         m.fail(vel ? "acceleration" : "velocity",
-               "a translation takes either velocity (reached smoothly over ramp) or acceleration (reached "
+               "a translation takes either velocity (reached smoothly over ramp) or acceleration "
+               "(reached "
                "smoothly over ramp, then held), not both and not neither");
       s.type = vel ? MotionType::ToVelocity : MotionType::ToAcceleration;
       s.target = vel ? m.number("velocity") : m.number("acceleration");
@@ -440,7 +482,8 @@ void read_motions(Section& root, Case& c) {
       if (vel) {
         s.duration = m.number("duration", 0.0);
         if (s.duration < 0) m.fail("duration", "must be >= 0 (s; 0 = forever)");
-        if (s.duration > 0 && s.duration < 2 * s.ramp) m.fail("duration", "must be at least twice the ramp");
+        if (s.duration > 0 && s.duration < 2 * s.ramp)
+          m.fail("duration", "must be at least twice the ramp");
       }
     } else if (type == "sinusoid") {
       s.type = MotionType::Sinusoid;
@@ -451,7 +494,8 @@ void read_motions(Section& root, Case& c) {
       if (s.ramp < 0) m.fail("ramp", "must be >= 0 (s; 0 = full amplitude from the start)");
       s.duration = m.number("duration", 0.0);
       if (s.duration < 0) m.fail("duration", "must be >= 0 (s; 0 = forever)");
-      if (s.duration > 0 && s.duration < 2 * s.ramp) m.fail("duration", "must be at least twice the ramp");
+      if (s.duration > 0 && s.duration < 2 * s.ramp)
+        m.fail("duration", "must be at least twice the ramp");
     } else {
       m.fail("type", "unknown motion type '" + type + "' (known: translation, sinusoid)");
     }
@@ -461,8 +505,10 @@ void read_motions(Section& root, Case& c) {
       for (auto& reg : c.regions)
         if (reg.name == rn) r = &reg;
       if (!r) m.fail("regions", "names no region [geometry." + rn + "]");
-      if (!r->is_wall) m.fail("regions", "[geometry." + rn + "] is not a wall region (only walls move)");
-      if (!moved.insert(rn).second) m.fail("regions", "[geometry." + rn + "] is moved by another [motion] too");
+      if (!r->is_wall)
+        m.fail("regions", "[geometry." + rn + "] is not a wall region (only walls move)");
+      if (!moved.insert(rn).second)
+        m.fail("regions", "[geometry." + rn + "] is moved by another [motion] too");
       WallSpec w = c.walls[r->material];
       w.name += "@" + name;
       w.motion = k;
@@ -499,46 +545,67 @@ void read_coupling(Section& root, Case& c) {
   c.coupling.mixed = true;
   Section k = root.table("coupling");
   const std::string model = k.text("model", "mixture");
-  if (model == "mixture") c.coupling.model = CouplingModel::Mixture;
-  else if (model == "seed003_eq8") c.coupling.model = CouplingModel::Seed003Eq8;
-  else if (model == "none") c.coupling.model = CouplingModel::None;
-  else k.fail("model", "must be \"mixture\", \"seed003_eq8\" or \"none\", not '" + model + "'");
+  if (model == "mixture")
+    c.coupling.model = CouplingModel::Mixture;
+  else if (model == "seed003_eq8")
+    c.coupling.model = CouplingModel::Seed003Eq8;
+  else if (model == "none")
+    c.coupling.model = CouplingModel::None;
+  else
+    k.fail("model", "must be \"mixture\", \"seed003_eq8\" or \"none\", not '" + model + "'");
   c.coupling.active = c.coupling.model != CouplingModel::None;
   const std::string drag = k.text("drag", "ergun");
-  if (drag == "darcy") c.coupling.drag = DragLaw::Darcy;
-  else if (drag == "kozeny_carman") c.coupling.drag = DragLaw::KozenyCarman;
-  else if (drag == "ergun") c.coupling.drag = DragLaw::Ergun;
-  else if (drag == "di_felice") c.coupling.drag = DragLaw::DiFelice;
-  else k.fail("drag", "must be \"darcy\", \"kozeny_carman\", \"ergun\" or \"di_felice\", not '" + drag + "'");
+  if (drag == "darcy")
+    c.coupling.drag = DragLaw::Darcy;
+  else if (drag == "kozeny_carman")
+    c.coupling.drag = DragLaw::KozenyCarman;
+  else if (drag == "ergun")
+    c.coupling.drag = DragLaw::Ergun;
+  else if (drag == "di_felice")
+    c.coupling.drag = DragLaw::DiFelice;
+  else
+    k.fail("drag",
+           "must be \"darcy\", \"kozeny_carman\", \"ergun\" or \"di_felice\", not '" + drag + "'");
   const std::string integ = k.text("drag_integration", "auto");
-  if (integ == "auto") c.coupling.integration = DragIntegration::Auto;
-  else if (integ == "explicit") c.coupling.integration = DragIntegration::Explicit;
-  else if (integ == "implicit") c.coupling.integration = DragIntegration::Implicit;
-  else k.fail("drag_integration", "must be \"auto\", \"explicit\" or \"implicit\"");
+  if (integ == "auto")
+    c.coupling.integration = DragIntegration::Auto;
+  else if (integ == "explicit")
+    c.coupling.integration = DragIntegration::Explicit;
+  else if (integ == "implicit")
+    c.coupling.integration = DragIntegration::Implicit;
+  else
+    k.fail("drag_integration", "must be \"auto\", \"explicit\" or \"implicit\"");
   const std::string grad = k.text("pressure_gradient", "water_operator");
-  if (grad == "water_operator") c.coupling.pressure_gradient = PressureGradient::WaterOperator;
-  else if (grad == "corrected") c.coupling.pressure_gradient = PressureGradient::Corrected;
-  else k.fail("pressure_gradient", "must be \"water_operator\" or \"corrected\", not '" + grad + "'");
+  if (grad == "water_operator")
+    c.coupling.pressure_gradient = PressureGradient::WaterOperator;
+  else if (grad == "corrected")
+    c.coupling.pressure_gradient = PressureGradient::Corrected;
+  else
+    k.fail("pressure_gradient", "must be \"water_operator\" or \"corrected\", not '" + grad + "'");
   c.coupling.h_ratio = k.number("h_ratio", 1.5);
   if (!(c.coupling.h_ratio >= 1 && c.coupling.h_ratio <= 2))
     k.fail("h_ratio", "the porosity kernel's h over the SPH h must lie in [1, 2]");
   c.coupling.min_porosity = k.number("min_porosity", 0.2);
-  if (!(c.coupling.min_porosity > 0 && c.coupling.min_porosity < 1)) k.fail("min_porosity", "must lie in (0, 1)");
+  if (!(c.coupling.min_porosity > 0 && c.coupling.min_porosity < 1))
+    k.fail("min_porosity", "must lie in (0, 1)");
   c.coupling.multi_rate = k.boolean("multi_rate", false);
   c.coupling.water = water->material;
   for (const auto& r : c.regions)
     if (!r.is_soil && !r.is_wall && r.material != water->material)
-      k.fail_section("[geometry." + r.name + "] uses a second fluid: the coupling takes one pore fluid");
+      k.fail_section("[geometry." + r.name +
+                     "] uses a second fluid: the coupling takes one pore fluid");
   k.finish();
   if (!c.coupling.active) return;
   for (const auto& r : c.regions) {
     if (!r.is_soil) continue;
     const SoilSpec& s = c.soils[r.material];
     if (s.film) continue;  // not a carrier: the water passes it by
-    const std::string where = c.file + ": [materials." + s.name + "] (soil of [geometry." + r.name + "]) ";
+    const std::string where =
+        c.file + ": [materials." + s.name + "] (soil of [geometry." + r.name + "]) ";
     if (!s.saturable())
-      throw InputError(where + "needs grain_density and porosity: the case couples soil with water "
-                               "([coupling] model = \"none\" runs them uncoupled)");
+      throw InputError(where +
+                       "needs grain_density and porosity: the case couples soil with water "
+                       "([coupling] model = \"none\" runs them uncoupled)");
     const bool darcy_k = s.permeability > 0 || s.hydraulic_conductivity > 0;
     if (darcy_k && c.coupling.drag != DragLaw::Darcy)
       throw InputError(where + "gives a permeability, which only [coupling] drag = \"darcy\" uses");
@@ -603,7 +670,8 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
     if (c.reorder_every < 0) s.fail("reorder_every", "must be >= 0 (0 = never)");
     c.neighbour_skin = s.number("neighbour_skin", 0.07);
     if (!(c.neighbour_skin >= 0 && c.neighbour_skin <= 1))
-      s.fail("neighbour_skin", "must lie in [0, 1] (a fraction of the kernel support; 0 = a cell scan every step)");
+      s.fail("neighbour_skin",
+             "must lie in [0, 1] (a fraction of the kernel support; 0 = a cell scan every step)");
     c.gradient_correction = s.boolean("gradient_correction", true);
     s.finish();
   }
@@ -630,9 +698,12 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
       if (!(c.domain_max[a] > c.domain_min[a])) d.fail("max", "must exceed min on every axis");
     c.periodic = d.booleans("periodic", dim, std::vector<bool>(dim, false));
     const std::string escaped = d.text("escaped", "remove");
-    if (escaped == "remove") c.remove_escaped = true;
-    else if (escaped == "stop") c.remove_escaped = false;
-    else d.fail("escaped", "must be \"remove\" or \"stop\"");
+    if (escaped == "remove")
+      c.remove_escaped = true;
+    else if (escaped == "stop")
+      c.remove_escaped = false;
+    else
+      d.fail("escaped", "must be \"remove\" or \"stop\"");
     c.max_escaped_fraction = d.number("max_escaped_fraction", c.max_escaped_fraction);
     if (!(c.max_escaped_fraction >= 0 && c.max_escaped_fraction <= 1))
       d.fail("max_escaped_fraction", "must be in [0, 1]");
@@ -648,10 +719,14 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   if (!c.soils.empty() || root.has("initial_stress")) {
     Section is = root.table("initial_stress");
     const std::string method = is.text("method", "geostatic");
-    if (method == "geostatic") c.initial_stress = InitialStress::Geostatic;
-    else if (method == "gravity_ramp") c.initial_stress = InitialStress::GravityRamp;
-    else if (method == "none") c.initial_stress = InitialStress::None;
-    else is.fail("method", "must be \"geostatic\", \"gravity_ramp\" or \"none\"");
+    if (method == "geostatic")
+      c.initial_stress = InitialStress::Geostatic;
+    else if (method == "gravity_ramp")
+      c.initial_stress = InitialStress::GravityRamp;
+    else if (method == "none")
+      c.initial_stress = InitialStress::None;
+    else
+      is.fail("method", "must be \"geostatic\", \"gravity_ramp\" or \"none\"");
     if (c.initial_stress == InitialStress::GravityRamp) {
       c.ramp_time = is.number("ramp_time");
       if (!(c.ramp_time > 0)) is.fail("ramp_time", "must be > 0 (s)");
@@ -660,7 +735,8 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
       c.damping_until = is.number("damping_until", 2 * c.ramp_time);
       if (c.damping_until < 0) is.fail("damping_until", "must be >= 0 (s)");
     }
-    if (c.initial_stress == InitialStress::Geostatic && (is.has("damping") || is.has("damping_until"))) {
+    if (c.initial_stress == InitialStress::Geostatic &&
+        (is.has("damping") || is.has("damping_until"))) {
       // settling from the geostatic state: the soil damped until it finds its own equilibrium
       c.damping = is.number("damping");
       if (!(c.damping >= 0)) is.fail("damping", "must be >= 0 (1/s)");
@@ -694,7 +770,8 @@ std::string resolved_case_text(const Case& c, const DerivedValues& derived) {
   }
   resolved.insert_or_assign("derived", d);
   std::ostringstream s;
-  s << "# Resolved case: " << c.file << " with defaults and overrides applied.\n" << resolved << "\n";
+  s << "# Resolved case: " << c.file << " with defaults and overrides applied.\n"
+    << resolved << "\n";
   return s.str();
 }
 

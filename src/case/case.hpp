@@ -25,21 +25,21 @@ struct FluidSpec {
 // Elasto-plastic Drucker-Prager soil (Bui et al. 2008). Angles in degrees, stresses in Pa.
 struct SoilSpec {
   std::string name;
-  double density = 0;    // kg/m^3
-  double E = 0, nu = 0;  // Young's modulus (Pa), Poisson's ratio
+  double density = 0;              // kg/m^3
+  double E = 0, nu = 0;            // Young's modulus (Pa), Poisson's ratio
   double phi = 0, psi = 0, c = 0;  // friction and dilatancy angles (degrees), cohesion (Pa)
-  std::string cone;      // plane_strain (2D) | compression | extension | inscribed (3D)
+  std::string cone;                // plane_strain (2D) | compression | extension | inscribed (3D)
   double as_epsilon = 0.5, as_n = 2.55;  // artificial stress (Gray et al. 2001; Bui et al. 2008)
   double alpha = 0.1, beta = 0.0;        // Monaghan viscosity between soil particles
-  double K0 = 0;         // at-rest coefficient for the geostatic stress; 0 = nu / (1 - nu)
+  double K0 = 0;  // at-rest coefficient for the geostatic stress; 0 = nu / (1 - nu)
   // Saturable soil (coupling with water, coupling/): with grain_density and porosity, `density`
   // is the partial density (1 - porosity) grain_density and the stress is effective.
-  double grain_density = 0;  // kg/m^3; 0 = dry soil given by `density` alone
-  double porosity = 0;       // initial n0
-  double grain_diameter = 0; // m (Ergun, Di Felice, Kozeny-Carman)
-  double permeability = 0;   // intrinsic, m^2 (drag = darcy); 0 = from the other keys
+  double grain_density = 0;           // kg/m^3; 0 = dry soil given by `density` alone
+  double porosity = 0;                // initial n0
+  double grain_diameter = 0;          // m (Ergun, Di Felice, Kozeny-Carman)
+  double permeability = 0;            // intrinsic, m^2 (drag = darcy); 0 = from the other keys
   double hydraulic_conductivity = 0;  // m/s (drag = darcy), converted with the water's mu, rho, |g|
-  bool fixed = false;        // a rigid, immobile skeleton (seepage tests): its particles never move
+  bool fixed = false;  // a rigid, immobile skeleton (seepage tests): its particles never move
   // model = "film": a layer that carries normal stress and no shear (c = phi = 0), a water film
   // between soil layers; never a carrier of the coupling (no grains)
   bool film = false;
@@ -52,8 +52,9 @@ struct WallSpec {
   std::string name;
   Slip slip = Slip::NoSlip;
   double friction = 0;  // Coulomb coefficient with soil (Slip::Friction)
-  int fluid = 0;  // index into fluids: the EOS that turns wall pressure into density; -1 none
-  bool sieve = false;  // blocks = ["soil"]: stops soil, water passes through (the water never sees it)
+  int fluid = 0;        // index into fluids: the EOS that turns wall pressure into density; -1 none
+  bool sieve =
+      false;        // blocks = ["soil"]: stops soil, water passes through (the water never sees it)
   int motion = -1;  // index into motions; -1 fixed. A moving region gets its own copy of its
                     // material, named "material@motion", so particles carry their motion in `mat`
 };
@@ -65,31 +66,49 @@ struct MotionSpec {
   std::string name;
   std::vector<std::string> regions;  // wall regions it moves
   MotionType type = MotionType::ToVelocity;
-  std::vector<double> direction;     // unit vector
-  double ramp = 0;                   // s
-  double target = 0;                 // translation: velocity (m/s) or acceleration (m/s^2)
+  std::vector<double> direction;  // unit vector
+  double ramp = 0;                // s
+  double target = 0;              // translation: velocity (m/s) or acceleration (m/s^2)
   double amplitude = 0, period = 0, duration = 0;  // sinusoid: m, s, s (0 = forever)
-  double start = 0;                  // s: at rest until then; the law's clock starts there
+  double start = 0;  // s: at rest until then; the law's clock starts there
 };
 
 struct RegionSpec {
   std::string name;
-  std::string type;        // box | polygon | tank
-  bool is_wall = false;    // kind of the particles it makes
+  std::string type;      // box | polygon | tank
+  bool is_wall = false;  // kind of the particles it makes
   bool is_soil = false;
-  int material = 0;        // index into fluids, soils or walls
-  std::vector<double> min, max;                    // box, tank (tank: the interior)
-  std::vector<std::array<double, 2>> points;       // polygon (2D)
-  std::vector<double> origin;  // polygon: lattice anchor (the lattice is origin + (i + 1/2) dp); empty = the bounding box's corner
-  bool open_top = true;    // tank
-  int layers = 0;          // tank: wall layers, 0 = enough to fill the kernel support
-  bool hydrostatic = true; // fluid: initial density from the hydrostatic pressure
+  int material = 0;                           // index into fluids, soils or walls
+  std::vector<double> min, max;               // box, tank (tank: the interior)
+  std::vector<std::array<double, 2>> points;  // polygon (2D)
+  std::vector<double> origin;  // polygon: lattice anchor (the lattice is origin + (i + 1/2) dp);
+                               // empty = the bounding box's corner
+  bool open_top = true;        // tank
+  int layers = 0;              // tank: wall layers, 0 = enough to fill the kernel support
+  bool hydrostatic = true;     // fluid: initial density from the hydrostatic pressure
 };
 
-enum class ProbeType { Pressure, Stress, Surface, Gauge, Front, KineticEnergy, Volume, Displacement,
-                       // grains
-                       RotationalEnergy, Contacts, WallContacts, Coordination, UnbalancedForce,
-                       WallStress, BoxLength, LoveWeber, Fabric, Porosity };
+enum class ProbeType {
+  Pressure,
+  Stress,
+  Surface,
+  Gauge,
+  Front,
+  KineticEnergy,
+  Volume,
+  Displacement,
+  // grains
+  RotationalEnergy,
+  Contacts,
+  WallContacts,
+  Coordination,
+  UnbalancedForce,
+  WallStress,
+  BoxLength,
+  LoveWeber,
+  Fabric,
+  Porosity
+};
 
 struct ProbeSpec {
   std::string name;
@@ -100,16 +119,17 @@ struct ProbeSpec {
   double y = 0;               // gauge in 3D: the other horizontal coordinate
   double still_level = 0;     // gauge: eta is the surface's height above this level (m)
   bool extremes = false;      // record the run's max and min and when (summary.json, sweep.csv)
-  bool has_reference = false; // `reference`: the exact or measured value the sweep's error is against
+  bool has_reference =
+      false;  // `reference`: the exact or measured value the sweep's error is against
   double reference = 0;
-  bool soil = false;          // front, kinetic_energy, volume: of the soil (else the fluid)
-  bool grains = false;        // kinetic_energy of the grains
-  bool rattlers = true;       // coordination: count grains with fewer than 2 contacts too
-  int side = 0;               // wall_stress: the box wall's side on `axis` (0 low, 1 high)
-  int axis = 0;               // front: which coordinate
-  double min_fill = 0;        // front of soil: only particles whose kernel is this full (0 = all)
-  double min_thickness = 0;   // front of soil: where the deposit is this thick (m; 0 = not used),
-  double window = 0;          //   averaged over this length along the axis (m)
+  bool soil = false;         // front, kinetic_energy, volume: of the soil (else the fluid)
+  bool grains = false;       // kinetic_energy of the grains
+  bool rattlers = true;      // coordination: count grains with fewer than 2 contacts too
+  int side = 0;              // wall_stress: the box wall's side on `axis` (0 low, 1 high)
+  int axis = 0;              // front: which coordinate
+  double min_fill = 0;       // front of soil: only particles whose kernel is this full (0 = all)
+  double min_thickness = 0;  // front of soil: where the deposit is this thick (m; 0 = not used),
+  double window = 0;         //   averaged over this length along the axis (m)
   // displacement: mean (x - reference_position) along `axis` of the soil particles whose
   // reference position lies in [box_min, box_max] (every axis; empty = no bound), of one material
   // (`material`, -1 = any soil)
@@ -132,7 +152,7 @@ struct CouplingSpec {
   DragLaw drag = DragLaw::Ergun;
   DragIntegration integration = DragIntegration::Auto;
   PressureGradient pressure_gradient = PressureGradient::WaterOperator;  // grad p at carriers
-  double h_ratio = 1.5;       // porosity smoothing length over the SPH h (the interaction passes use h)
+  double h_ratio = 1.5;  // porosity smoothing length over the SPH h (the interaction passes use h)
   double min_porosity = 0.2;  // the smoothed porosity is clamped to [min_porosity, 1]
   int water = 0;              // index of the fluid that fills the pores
   bool multi_rate = false;    // sub-step the soil inside the water's step, the coupling force held
@@ -150,7 +170,8 @@ struct Case {
   double delta = 0.1;
   double cfl = 0.25;
   int reorder_every = 20;
-  double neighbour_skin = 0.07;  // Verlet skin as a fraction of the support; 0: cell scan every step
+  double neighbour_skin =
+      0.07;  // Verlet skin as a fraction of the support; 0: cell scan every step
   bool gradient_correction = true;  // soil velocity gradient with the kernel-gradient correction
   std::vector<double> gravity;
   // [time]
@@ -173,7 +194,8 @@ struct Case {
   std::vector<ProbeSpec> probes;
   std::vector<MotionSpec> motions;
   CouplingSpec coupling;
-  DemSpec dem;  // grains ([materials] model = "grain", [geometry] kind = "grains", [contacts], [dem])
+  DemSpec
+      dem;  // grains ([materials] model = "grain", [geometry] kind = "grains", [contacts], [dem])
   // [initial_stress] (soil)
   InitialStress initial_stress = InitialStress::Geostatic;
   double ramp_time = 0;      // gravity_ramp: gravity grows linearly over this time

@@ -7,10 +7,10 @@
 
 namespace geosph {
 
-void read_grain_material(Section& m, Case& c, const std::string& name);   // model = "grain"
-void read_grain_region(Section& r, Case& c, const std::string& name);     // kind = "grains"
-void read_grain_wall(Section& r, Case& c, const std::string& name);       // type = "plane"
-void read_grain_box(Section& r, Case& c, const std::string& name);        // type = "box_walls"
+void read_grain_material(Section& m, Case& c, const std::string& name);  // model = "grain"
+void read_grain_region(Section& r, Case& c, const std::string& name);    // kind = "grains"
+void read_grain_wall(Section& r, Case& c, const std::string& name);      // type = "plane"
+void read_grain_box(Section& r, Case& c, const std::string& name);       // type = "box_walls"
 // [contacts.*] and [dem], once materials and geometry are read; checks the combination.
 void read_dem(Section& root, Case& c);
 // Probe types of grains; false when `type` is not one of them.

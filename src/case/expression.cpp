@@ -38,20 +38,25 @@ class Parser {
   double sum() {
     double v = product();
     for (;;) {
-      if (eat('+')) v += product();
-      else if (eat('-')) v -= product();
-      else return v;
+      if (eat('+'))
+        v += product();
+      else if (eat('-'))
+        v -= product();
+      else
+        return v;
     }
   }
   double product() {
     double v = unary();
     for (;;) {
-      if (eat('*')) v *= unary();
+      if (eat('*'))
+        v *= unary();
       else if (eat('/')) {
         const double d = unary();
         if (d == 0) fail("division by zero");
         v /= d;
-      } else return v;
+      } else
+        return v;
     }
   }
   double unary() {  // binds looser than ^, so -a^2 = -(a^2)
@@ -83,7 +88,8 @@ class Parser {
     }
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       std::size_t b = pos_;
-      while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
+      while (pos_ < s_.size() &&
+             (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
         ++pos_;
       const std::string name = s_.substr(b, pos_ - b);
       if (eat('(')) {  // a function of one argument

@@ -1,12 +1,12 @@
 #include "case/section.hpp"
 
+#include <toml++/toml.h>
+
 #include <cmath>
 #include <sstream>
 
 #include "case/expression.hpp"
 #include "util/error.hpp"
-
-#include <toml++/toml.h>
 
 namespace geosph {
 namespace {
@@ -31,8 +31,10 @@ std::string Section::where(const std::string& key) const {
   const toml::node* n = table_ ? tbl(table_)->get(key) : nullptr;
   std::ostringstream s;
   s << ctx_->file;
-  if (n && n->source().begin.line > 0) s << ":" << n->source().begin.line;
-  else if (table_ && tbl(table_)->source().begin.line > 0) s << ":" << tbl(table_)->source().begin.line;
+  if (n && n->source().begin.line > 0)
+    s << ":" << n->source().begin.line;
+  else if (table_ && tbl(table_)->source().begin.line > 0)
+    s << ":" << tbl(table_)->source().begin.line;
   s << ": key '" << k << "'";
   return s.str();
 }
@@ -42,7 +44,8 @@ void Section::fail(const std::string& key, const std::string& why) const {
 }
 
 void Section::fail_section(const std::string& why) const {
-  throw InputError(ctx_->file + ": [" + (path_.empty() ? std::string("top level") : path_) + "] " + why);
+  throw InputError(ctx_->file + ": [" + (path_.empty() ? std::string("top level") : path_) + "] " +
+                   why);
 }
 
 Section Section::table(const std::string& key) {
@@ -83,15 +86,18 @@ std::string Section::peek_text(const std::string& sub, const std::string& key) c
 double Section::to_number(const std::string& key, const void* handle) const {
   const toml::node& n = *node(handle);
   double v = 0;
-  if (n.is_integer()) v = double(*n.value<int64_t>());
-  else if (n.is_floating_point()) v = *n.value<double>();
+  if (n.is_integer())
+    v = double(*n.value<int64_t>());
+  else if (n.is_floating_point())
+    v = *n.value<double>();
   else if (n.is_string()) {
     try {
       v = evaluate_expression(std::string(*n.value<std::string>()), ctx_->vars);
     } catch (const InputError& e) {
       fail(key, e.what());
     }
-  } else fail(key, "must be a number or an expression in quotes");
+  } else
+    fail(key, "must be a number or an expression in quotes");
   if (!std::isfinite(v)) fail(key, "is not finite");
   return v;
 }
@@ -151,7 +157,8 @@ std::vector<double> Section::numbers(const std::string& key, int size) {
   if (!n) fail(key, "is missing (required)");
   const toml::array* a = n->as_array();
   if (!a || (size >= 0 && int(a->size()) != size))
-    fail(key, size >= 0 ? "must be an array of " + std::to_string(size) + " numbers" : std::string("must be an array of numbers"));
+    fail(key, size >= 0 ? "must be an array of " + std::to_string(size) + " numbers"
+                        : std::string("must be an array of numbers"));
   std::vector<double> v;
   toml::array echo;
   for (const auto& e : *a) {

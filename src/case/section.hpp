@@ -13,8 +13,8 @@ namespace geosph {
 
 struct CaseContext {
   std::string file;
-  std::set<std::string> from_cli;       // keys set with --set (for messages)
-  std::map<std::string, double> vars;   // names usable in expressions
+  std::set<std::string> from_cli;      // keys set with --set (for messages)
+  std::map<std::string, double> vars;  // names usable in expressions
 };
 
 class Section {
@@ -23,7 +23,7 @@ class Section {
   Section(const void* table, std::string path, CaseContext* ctx, void* out);
 
   bool has(const std::string& key) const;
-  Section table(const std::string& key);  // missing table: every key takes its default
+  Section table(const std::string& key);      // missing table: every key takes its default
   std::vector<std::string> subtable_names();  // keys holding tables (all valid)
   std::vector<std::string> scalar_names();    // keys holding numbers or expressions (all valid)
   std::string peek_text(const std::string& sub, const std::string& key) const;
@@ -35,7 +35,8 @@ class Section {
   std::string text(const std::string& key);
   std::string text(const std::string& key, const std::string& fallback);
   std::vector<double> numbers(const std::string& key, int size);  // size -1: any length
-  std::vector<double> numbers(const std::string& key, int size, const std::vector<double>& fallback);
+  std::vector<double> numbers(const std::string& key, int size,
+                              const std::vector<double>& fallback);
   std::vector<bool> booleans(const std::string& key, int size, const std::vector<bool>& fallback);
   std::vector<std::array<double, 2>> points(const std::string& key);
   std::vector<std::string> texts(const std::string& key);  // a non-empty array of strings

@@ -1,12 +1,11 @@
 // geosph: the command line.
-//   geosph run CASE [--set KEY=VALUE]... [--out DIR] [--num-threads N] [--restart SNAPSHOT] [--quiet]
-//   geosph check CASE [--set KEY=VALUE]...
-//   geosph sweep CASE --set-list KEY=V1,V2,... [--set KEY=VALUE]... [--out DIR] [--num-threads N]
-//   geosph --version
+//   geosph run CASE [--set KEY=VALUE]... [--out DIR] [--num-threads N] [--restart SNAPSHOT]
+//   [--quiet] geosph check CASE [--set KEY=VALUE]... geosph sweep CASE --set-list KEY=V1,V2,...
+//   [--set KEY=VALUE]... [--out DIR] [--num-threads N] geosph --version
 // Exit status: 0 done, 1 bad input, 2 bad usage, 3 the run failed, 128+signal when interrupted.
-#include <Kokkos_Core.hpp>
 #include <unistd.h>
 
+#include <Kokkos_Core.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -22,9 +21,11 @@
 namespace {
 
 const char* usage =
-    "usage: geosph run CASE [--set KEY=VALUE]... [--out DIR] [--num-threads N] [--restart SNAPSHOT] [--quiet]\n"
+    "usage: geosph run CASE [--set KEY=VALUE]... [--out DIR] [--num-threads N] [--restart "
+    "SNAPSHOT] [--quiet]\n"
     "       geosph check CASE [--set KEY=VALUE]...\n"
-    "       geosph sweep CASE --set-list KEY=V1,V2,... [--set KEY=VALUE]... [--out DIR] [--num-threads N] [--quiet]\n"
+    "       geosph sweep CASE --set-list KEY=V1,V2,... [--set KEY=VALUE]... [--out DIR] "
+    "[--num-threads N] [--quiet]\n"
     "       geosph --version\n";
 
 struct Args {
@@ -48,34 +49,46 @@ Args parse(int argc, char** argv) {
       if (i + 1 >= v.size()) usage_error(std::string(name) + " needs a value");
       return v[++i];
     };
-    if (s == "--version" || s == "-V") a.command = "version";
+    if (s == "--version" || s == "-V")
+      a.command = "version";
     else if (s == "--help" || s == "-h") {
       std::cout << usage;
       std::exit(0);
-    } else if (s == "--set") a.sets.push_back(value("--set"));
-    else if (s.rfind("--set=", 0) == 0) a.sets.push_back(s.substr(6));
+    } else if (s == "--set")
+      a.sets.push_back(value("--set"));
+    else if (s.rfind("--set=", 0) == 0)
+      a.sets.push_back(s.substr(6));
     else if (s == "--set-list") {
       if (!a.set_list.empty()) usage_error("--set-list given twice (one swept key per sweep)");
       a.set_list = value("--set-list");
-    } else if (s == "--out") a.out = value("--out");
-    else if (s == "--restart") a.restart = value("--restart");
-    else if (s == "--quiet") a.quiet = true;
+    } else if (s == "--out")
+      a.out = value("--out");
+    else if (s == "--restart")
+      a.restart = value("--restart");
+    else if (s == "--quiet")
+      a.quiet = true;
     else if (s == "--num-threads") {
       const std::string n = value("--num-threads");
       char* end = nullptr;
       const long t = std::strtol(n.c_str(), &end, 10);
       if (*end || t < 1) usage_error("--num-threads must be a whole number >= 1, not '" + n + "'");
       a.threads = int(t);
-    } else if (s.rfind("--kokkos-", 0) == 0) a.kokkos.push_back(s);  // passed on to Kokkos
-    else if (s.rfind("--", 0) == 0) usage_error("unknown option '" + s + "'");
-    else if (a.command.empty()) a.command = s;
-    else if (a.case_file.empty()) a.case_file = s;
-    else usage_error("unexpected argument '" + s + "'");
+    } else if (s.rfind("--kokkos-", 0) == 0)
+      a.kokkos.push_back(s);  // passed on to Kokkos
+    else if (s.rfind("--", 0) == 0)
+      usage_error("unknown option '" + s + "'");
+    else if (a.command.empty())
+      a.command = s;
+    else if (a.case_file.empty())
+      a.case_file = s;
+    else
+      usage_error("unexpected argument '" + s + "'");
   }
   if (a.command.empty()) usage_error("no command");
   if (a.command != "version" && a.command != "run" && a.command != "check" && a.command != "sweep")
     usage_error("unknown command '" + a.command + "'");
-  if (a.command == "sweep" && a.set_list.empty()) usage_error("sweep needs --set-list KEY=V1,V2,...");
+  if (a.command == "sweep" && a.set_list.empty())
+    usage_error("sweep needs --set-list KEY=V1,V2,...");
   if (a.command != "sweep" && !a.set_list.empty()) usage_error("--set-list belongs to sweep");
   if (a.command == "sweep" && !a.restart.empty()) usage_error("sweep does not take --restart");
   if (a.command != "version" && a.case_file.empty()) usage_error(a.command + " needs a CASE file");
@@ -84,7 +97,8 @@ Args parse(int argc, char** argv) {
 
 // --out, or runs/<case name><suffix>/
 std::string out_dir(const Args& a, const std::string& suffix) {
-  return a.out.empty() ? "runs/" + std::filesystem::path(a.case_file).stem().string() + suffix : a.out;
+  return a.out.empty() ? "runs/" + std::filesystem::path(a.case_file).stem().string() + suffix
+                       : a.out;
 }
 
 }  // namespace
@@ -135,8 +149,8 @@ int main(int argc, char** argv) {
       const geosph::SweepResult r = geosph::run_sweep(so);
       if (r.status != 0) {
         if (r.runs > 0)
-          std::cerr << "geosph sweep: interrupted; " << r.runs << " finished run(s) in " << so.out_dir
-                    << "/sweep.csv\n";
+          std::cerr << "geosph sweep: interrupted; " << r.runs << " finished run(s) in "
+                    << so.out_dir << "/sweep.csv\n";
         else
           std::cerr << "geosph sweep: interrupted before the first run finished; no sweep.csv\n";
         return r.status;
@@ -159,8 +173,8 @@ int main(int argc, char** argv) {
     geosph::install_stop_handlers();
     const geosph::RunResult r = geosph::run_case(c, opt);
     if (r.status != 0) {
-      std::cerr << "geosph: interrupted at t = " << r.time << " s; state saved in " << r.last_snapshot
-                << "\ncontinue with: geosph run " << args.case_file;
+      std::cerr << "geosph: interrupted at t = " << r.time << " s; state saved in "
+                << r.last_snapshot << "\ncontinue with: geosph run " << args.case_file;
       for (const auto& s : args.sets) std::cerr << " --set " << s;
       std::cerr << " --out " << opt.out_dir << " --restart " << r.last_snapshot << "\n";
       return r.status;

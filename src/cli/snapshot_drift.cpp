@@ -18,11 +18,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const geosph::SnapshotData a = geosph::read_snapshot(argv[1]), b = geosph::read_snapshot(argv[2]);
+    const geosph::SnapshotData a = geosph::read_snapshot(argv[1]),
+                               b = geosph::read_snapshot(argv[2]);
     const double length = std::atof(argv[3]), speed = std::atof(argv[4]);
     if (!(length > 0) || !(speed > 0)) throw geosph::InputError("LENGTH and SPEED must be > 0");
     if (a.size() != b.size() || a.dimension != b.dimension || a.kind() != b.kind())
-      throw geosph::InputError(std::string(argv[1]) + " and " + argv[2] + " hold different particle sets");
+      throw geosph::InputError(std::string(argv[1]) + " and " + argv[2] +
+                               " hold different particle sets");
     if (a.step != b.step)
       throw geosph::InputError("the snapshots are at steps " + std::to_string(a.step) + " and " +
                                std::to_string(b.step) + ": run both with the same fixed step");
@@ -40,9 +42,10 @@ int main(int argc, char** argv) {
       dx = std::max(dx, std::sqrt(sx));
       dv = std::max(dv, std::sqrt(sv));
     }
-    std::printf("{\"particles\": %zu, \"step\": %ld, \"time\": %.9g, \"max_dx_over_length\": %.3e, "
-                "\"max_dv_over_speed\": %.3e}\n",
-                n, a.step, a.time, dx / length, dv / speed);
+    std::printf(
+        "{\"particles\": %zu, \"step\": %ld, \"time\": %.9g, \"max_dx_over_length\": %.3e, "
+        "\"max_dv_over_speed\": %.3e}\n",
+        n, a.step, a.time, dx / length, dv / speed);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "snapshot_drift: %s\n", e.what());

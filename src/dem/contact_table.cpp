@@ -13,14 +13,18 @@ const ContactSpec& spec_between(const Case& c, int p, int q) {
   const std::string &a = c.dem.materials[p].name, &b = c.dem.materials[q].name;
   const ContactSpec* fallback = nullptr;
   for (const auto& k : c.dem.contacts) {
-    if (k.between.empty()) fallback = &k;
-    else if ((k.between[0] == a && k.between[1] == b) || (k.between[0] == b && k.between[1] == a)) return k;
+    if (k.between.empty())
+      fallback = &k;
+    else if ((k.between[0] == a && k.between[1] == b) || (k.between[0] == b && k.between[1] == a))
+      return k;
   }
   if (!fallback) return none;
   return *fallback;  // the parser made sure there is one (rigid pairs aside: they never meet)
 }
 double inv_E(const GrainMaterialSpec& m) { return m.rigid ? 0.0 : (1 - m.nu * m.nu) / m.E; }
-double inv_G(const GrainMaterialSpec& m) { return m.rigid ? 0.0 : 2 * (2 - m.nu) * (1 + m.nu) / m.E; }
+double inv_G(const GrainMaterialSpec& m) {
+  return m.rigid ? 0.0 : 2 * (2 - m.nu) * (1 + m.nu) / m.E;
+}
 }  // namespace
 
 double restitution_of(double beta, bool hertz, bool clip) {
@@ -79,15 +83,17 @@ ContactLaw make_contact_law(const Case& c, int p, int q, bool preparation) {
   ContactLaw law;
   const bool hertz = k.normal == GrainNormal::Hertz;
   law.normal = hertz ? NormalModel::Hertz : NormalModel::Linear;
-  law.tangential = k.tangential == GrainTangential::None ? TangentialModel::None : TangentialModel::Spring;
-  law.rolling = k.rolling == GrainRolling::None ? RollingModel::None
+  law.tangential =
+      k.tangential == GrainTangential::None ? TangentialModel::None : TangentialModel::Spring;
+  law.rolling = k.rolling == GrainRolling::None             ? RollingModel::None
                 : k.rolling == GrainRolling::ConstantTorque ? RollingModel::ConstantTorque
                                                             : RollingModel::Epsd;
   const double iE = inv_E(a) + inv_E(b), iG = inv_G(a) + inv_G(b);
   law.E_star = Real(iE > 0 ? 1 / iE : 0);
   law.G_star = Real(iG > 0 ? 1 / iG : 0);
   law.kn = Real(k.kn);
-  const double ratio = hertz ? (iE > 0 ? 4 * (1 / iG) / (1 / iE) : 0) : k.kt_over_kn;  // Mindlin 8G*a over 2E*a
+  const double ratio =
+      hertz ? (iE > 0 ? 4 * (1 / iG) / (1 / iE) : 0) : k.kt_over_kn;  // Mindlin 8G*a over 2E*a
   law.kt_over_S = Real(ratio);
   law.sqrt_kt_over_S = Real(std::sqrt(ratio));
   law.beta_n = Real(damping_ratio(k.restitution, hertz, k.clip));
@@ -109,7 +115,8 @@ double critical_time(const Case& c, double rmin) {
       const double G = m.E / (2 * (1 + m.nu));
       t = std::min(t, M_PI * rmin * std::sqrt(m.density / G) / (0.1631 * m.nu + 0.8766));
     } else {
-      const double mass = m.density * (c.dimension == 3 ? 4.0 / 3.0 * M_PI * rmin * rmin * rmin : M_PI * rmin * rmin);
+      const double mass = m.density * (c.dimension == 3 ? 4.0 / 3.0 * M_PI * rmin * rmin * rmin
+                                                        : M_PI * rmin * rmin);
       t = std::min(t, M_PI * std::sqrt(0.5 * mass / k.kn));
     }
   }

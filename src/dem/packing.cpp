@@ -35,7 +35,8 @@ void random_fill(const Case& c, const GrainRegionSpec& g, std::vector<GrainSeed>
   const double cell = dmax;
   auto key = [&](const double* x) {
     long long k = 0;
-    for (int a = D - 1; a >= 0; --a) k = k * 1000003LL + (long long)std::floor((x[a] - g.min[a]) / cell);
+    for (int a = D - 1; a >= 0; --a)
+      k = k * 1000003LL + (long long)std::floor((x[a] - g.min[a]) / cell);
     return k;
   };
   std::unordered_map<long long, std::vector<int>> grid;
@@ -43,8 +44,11 @@ void random_fill(const Case& c, const GrainRegionSpec& g, std::vector<GrainSeed>
   const long attempts = 200 * g.count + 10000;
   for (long t = 0; t < attempts && long(placed.size()) < g.count; ++t) {
     GrainSeed s;
-    if (g.uniform) s.r = 0.5 * (g.diameters[0] + U(rng) * (g.diameters[1] - g.diameters[0]));
-    else s.r = 0.5 * g.diameters[std::min<std::size_t>(g.diameters.size() - 1, std::size_t(U(rng) * g.diameters.size()))];
+    if (g.uniform)
+      s.r = 0.5 * (g.diameters[0] + U(rng) * (g.diameters[1] - g.diameters[0]));
+    else
+      s.r = 0.5 * g.diameters[std::min<std::size_t>(g.diameters.size() - 1,
+                                                    std::size_t(U(rng) * g.diameters.size()))];
     bool fits = true;
     for (int a = 0; a < D; ++a) {
       const double span = g.max[a] - g.min[a] - 2 * s.r;
@@ -66,7 +70,10 @@ void random_fill(const Case& c, const GrainRegionSpec& g, std::vector<GrainSeed>
             double d2 = 0;
             for (int a = 0; a < D; ++a) d2 += (s.x[a] - placed[q].x[a]) * (s.x[a] - placed[q].x[a]);
             const double reach = s.r + placed[q].r;
-            if (d2 < reach * reach) { fits = false; break; }
+            if (d2 < reach * reach) {
+              fits = false;
+              break;
+            }
           }
         }
     if (!fits) continue;
@@ -74,9 +81,11 @@ void random_fill(const Case& c, const GrainRegionSpec& g, std::vector<GrainSeed>
     placed.push_back(s);
   }
   if (long(placed.size()) < g.count)
-    throw InputError(c.file + ": [geometry." + g.name + "]: random insertion placed " + std::to_string(placed.size()) +
-                     " of " + std::to_string(g.count) + " grains: the box is too full for random sequential "
-                     "addition (about 0.38 solid fraction in 3D, 0.55 in 2D); enlarge it and compress with walls");
+    throw InputError(c.file + ": [geometry." + g.name + "]: random insertion placed " +
+                     std::to_string(placed.size()) + " of " + std::to_string(g.count) +
+                     " grains: the box is too full for random sequential "
+                     "addition (about 0.38 solid fraction in 3D, 0.55 in 2D); enlarge it and "
+                     "compress with walls");
   out.insert(out.end(), placed.begin(), placed.end());
 }
 
@@ -86,14 +95,20 @@ std::vector<GrainSeed> pack_grains(const Case& c) {
   std::vector<GrainSeed> all;
   for (const auto& g : c.dem.regions) {
     const std::size_t first = all.size();
-    if (g.lattice) lattice(c, g, all);
-    else random_fill(c, g, all);
-    if (all.size() == first) throw InputError(c.file + ": [geometry." + g.name + "] holds no grain (box smaller than dp?)");
+    if (g.lattice)
+      lattice(c, g, all);
+    else
+      random_fill(c, g, all);
+    if (all.size() == first)
+      throw InputError(c.file + ": [geometry." + g.name +
+                       "] holds no grain (box smaller than dp?)");
     for (std::size_t k = first; k < all.size(); ++k) {
       all[k].mat = g.material;
       for (int a = 0; a < c.dimension; ++a) all[k].v[a] = g.velocity[a];
-      if (c.dimension == 3) for (int a = 0; a < 3; ++a) all[k].w[a] = g.spin[a];
-      else all[k].w[2] = g.spin[0];
+      if (c.dimension == 3)
+        for (int a = 0; a < 3; ++a) all[k].w[a] = g.spin[a];
+      else
+        all[k].w[2] = g.spin[0];
     }
   }
   return all;

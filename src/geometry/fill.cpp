@@ -10,7 +10,8 @@ namespace {
 
 // Lattice points min + (i + 1/2) dp inside [min, max), calling f(point).
 template <class F>
-void lattice(const std::vector<double>& lo, const std::vector<double>& hi, double dp, int dim, F&& f) {
+void lattice(const std::vector<double>& lo, const std::vector<double>& hi, double dp, int dim,
+             F&& f) {
   int n[3] = {1, 1, 1};
   for (int a = 0; a < dim; ++a) n[a] = int(std::floor((hi[a] - lo[a]) / dp + 1e-9));
   for (int k = 0; k < n[2]; ++k)
@@ -26,7 +27,8 @@ void lattice(const std::vector<double>& lo, const std::vector<double>& hi, doubl
 double surface_height(const std::vector<std::array<double, 2>>& s, double x) {
   if (x <= s.front()[0]) return s.front()[1];
   for (std::size_t k = 1; k < s.size(); ++k)
-    if (x <= s[k][0]) return s[k - 1][1] + (s[k][1] - s[k - 1][1]) * (x - s[k - 1][0]) / (s[k][0] - s[k - 1][0]);
+    if (x <= s[k][0])
+      return s[k - 1][1] + (s[k][1] - s[k - 1][1]) * (x - s[k - 1][0]) / (s[k][0] - s[k - 1][0]);
   return s.back()[1];
 }
 
@@ -45,7 +47,8 @@ double column_shift(const Case& c, double base, double x) {
 // 2D lattice over [lo, hi) whose columns follow the surface: a row more on either side, each point
 // shifted, kept where keep(x, y tested at half the shift) holds (column_shift says why half).
 template <class Keep, class F>
-void shifted_lattice(const Case& c, std::vector<double> lo, std::vector<double> hi, Keep&& keep, F&& f) {
+void shifted_lattice(const Case& c, std::vector<double> lo, std::vector<double> hi, Keep&& keep,
+                     F&& f) {
   lo[1] -= c.dp;
   hi[1] += c.dp;
   lattice(lo, hi, c.dp, 2, [&](std::array<double, 3> p) {
@@ -68,7 +71,8 @@ bool inside_polygon(const std::vector<std::array<double, 2>>& poly, double x, do
 
 int region_kind(const RegionSpec& r) { return r.is_wall ? 0 : r.is_soil ? 1 : 2; }
 
-void fill_region(const Case& c, const RegionSpec& r, int index, int layers_default, HostParticles& out) {
+void fill_region(const Case& c, const RegionSpec& r, int index, int layers_default,
+                 HostParticles& out) {
   const int dim = c.dimension;
   const double dp = c.dp;
   const std::size_t before = out.size();
@@ -81,7 +85,8 @@ void fill_region(const Case& c, const RegionSpec& r, int index, int layers_defau
   if (r.type == "box" && c.lattice_surface.empty()) {
     lattice(r.min, r.max, dp, dim, add);
   } else if (r.type == "box") {  // 2D, columns shifted
-    shifted_lattice(c, r.min, r.max, [&](double, double y) { return y >= r.min[1] && y < r.max[1]; }, add);
+    shifted_lattice(
+        c, r.min, r.max, [&](double, double y) { return y >= r.min[1] && y < r.max[1]; }, add);
   } else if (r.type == "polygon") {
     std::vector<double> lo{r.points[0][0], r.points[0][1]}, hi = lo;
     for (const auto& p : r.points)
@@ -91,7 +96,8 @@ void fill_region(const Case& c, const RegionSpec& r, int index, int layers_defau
       }
     // anchor the lattice on the bounding box (or on `origin`) so adjacent regions line up
     if (!r.origin.empty())
-      for (int a = 0; a < 2; ++a) lo[a] = r.origin[a] + std::floor((lo[a] - r.origin[a]) / dp + 1e-9) * dp;
+      for (int a = 0; a < 2; ++a)
+        lo[a] = r.origin[a] + std::floor((lo[a] - r.origin[a]) / dp + 1e-9) * dp;
     auto in_polygon = [&](double x, double y) { return inside_polygon(r.points, x, y); };
     if (c.lattice_surface.empty())
       lattice(lo, hi, dp, 2, [&](const std::array<double, 3>& p) {
@@ -136,7 +142,8 @@ HostParticles fill_regions(const Case& c, int layers_default) {
   HostParticles out;
   for (int pass = 0; pass < 3; ++pass)  // walls, soil, fluid
     for (std::size_t k = 0; k < c.regions.size(); ++k)
-      if (region_kind(c.regions[k]) == pass) fill_region(c, c.regions[k], int(k), layers_default, out);
+      if (region_kind(c.regions[k]) == pass)
+        fill_region(c, c.regions[k], int(k), layers_default, out);
   return out;
 }
 

@@ -19,8 +19,8 @@ struct HostParticles {
   std::size_t size() const { return x.size(); }
 };
 
-// Walls first, then soil, then fluid (the storage order). `layers_default` is used where a tank asks for 0 layers.
-// Throws InputError for a region that holds no particles.
+// Walls first, then soil, then fluid (the storage order). `layers_default` is used where a tank
+// asks for 0 layers. Throws InputError for a region that holds no particles.
 HostParticles fill_regions(const Case& c, int layers_default);
 
 }  // namespace geosph

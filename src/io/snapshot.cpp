@@ -1,12 +1,12 @@
 #include "io/snapshot.hpp"
 
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <type_traits>
-#include <unistd.h>
 
 #include "io/text_files.hpp"
 #include "util/error.hpp"
@@ -14,11 +14,14 @@
 namespace geosph {
 namespace {
 
-hid_t real_type() { return std::is_same<Real, float>::value ? H5T_NATIVE_FLOAT : H5T_NATIVE_DOUBLE; }
+hid_t real_type() {
+  return std::is_same<Real, float>::value ? H5T_NATIVE_FLOAT : H5T_NATIVE_DOUBLE;
+}
 
 // Datasets are written without modification times so that identical states give identical files.
 template <class T>
-void write_dataset(hid_t file, const char* name, const std::vector<T>& data, hsize_t cols, hid_t type) {
+void write_dataset(hid_t file, const char* name, const std::vector<T>& data, hsize_t cols,
+                   hid_t type) {
   const hsize_t rows = cols ? data.size() / cols : 0;
   hsize_t dims[2] = {rows, cols};
   hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
@@ -65,8 +68,9 @@ bool read_field(hid_t file, const char* name, SnapshotField& f, std::string& why
   f.cols = rank == 2 ? int(dims[1]) : 1;
   f.integer = cls == H5T_INTEGER;
   if (ok && cls == H5T_FLOAT && H5Tget_size(type) != sizeof(Real)) {
-    why = std::string("dataset '") + name + "' is " + (H5Tget_size(type) == 4 ? "float" : "double") +
-          " but this build is " + (sizeof(Real) == 4 ? "float" : "double") + " (restart with the same precision)";
+    why = std::string("dataset '") + name + "' is " +
+          (H5Tget_size(type) == 4 ? "float" : "double") + " but this build is " +
+          (sizeof(Real) == 4 ? "float" : "double") + " (restart with the same precision)";
     ok = false;
   }
   ok = ok && (cls == H5T_INTEGER || cls == H5T_FLOAT);
@@ -120,7 +124,8 @@ void write_h5_atomically(const std::string& path, const char* what, const Fill& 
   hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
   hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
   H5Pclose(fcpl);
-  if (file < 0) throw RunError(path + ": cannot create the " + what + " file (is the folder writable?)");
+  if (file < 0)
+    throw RunError(path + ": cannot create the " + what + " file (is the folder writable?)");
   try {
     fill(file);
   } catch (...) {
@@ -143,13 +148,17 @@ void write_snapshot(const std::string& path, const SnapshotData& s) {
     write_attribute(file, "escaped_soil", s.escaped_soil, H5T_NATIVE_INT);
     write_attribute(file, "escaped_fluid", s.escaped_fluid, H5T_NATIVE_INT);
     for (const auto& f : s.fields) {
-      if (f.integer) write_dataset(file, f.name.c_str(), f.ints, hsize_t(f.cols), H5T_NATIVE_INT);
-      else write_dataset(file, f.name.c_str(), f.real, hsize_t(f.cols), real_type());
+      if (f.integer)
+        write_dataset(file, f.name.c_str(), f.ints, hsize_t(f.cols), H5T_NATIVE_INT);
+      else
+        write_dataset(file, f.name.c_str(), f.real, hsize_t(f.cols), real_type());
     }
     for (const auto& f : s.tables) {
       const std::string name = "table_" + f.name;
-      if (f.integer) write_dataset(file, name.c_str(), f.ints, hsize_t(f.cols), H5T_NATIVE_INT);
-      else write_dataset(file, name.c_str(), f.real, hsize_t(f.cols), real_type());
+      if (f.integer)
+        write_dataset(file, name.c_str(), f.ints, hsize_t(f.cols), H5T_NATIVE_INT);
+      else
+        write_dataset(file, name.c_str(), f.real, hsize_t(f.cols), real_type());
     }
   });
 }
@@ -173,7 +182,8 @@ SnapshotData read_snapshot(const std::string& path) {
   ok = ok && H5Gget_info(file, &info) >= 0;
   for (hsize_t k = 0; ok && k < info.nlinks; ++k) {
     char name[256];
-    if (H5Lget_name_by_idx(file, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT) < 0) {
+    if (H5Lget_name_by_idx(file, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name,
+                           H5P_DEFAULT) < 0) {
       ok = false;
       break;
     }
@@ -199,7 +209,8 @@ SnapshotData read_snapshot(const std::string& path) {
   return s;
 }
 
-bool read_snapshot_header(const std::string& path, double& time, std::size_t& particles, bool& soil) {
+bool read_snapshot_header(const std::string& path, double& time, std::size_t& particles,
+                          bool& soil) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (::access(path.c_str(), R_OK) != 0) return false;
   hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -249,8 +260,9 @@ long long dataset_rows(const std::string& path, const char* name) {
 void write_vertices(const std::string& path, std::size_t n) {
   std::vector<int> vertex(n);
   for (std::size_t i = 0; i < n; ++i) vertex[i] = int(i);
-  write_h5_atomically(path, "XDMF vertex",
-                      [&](hid_t file) { write_dataset(file, "vertex", vertex, 1, H5T_NATIVE_INT); });
+  write_h5_atomically(path, "XDMF vertex", [&](hid_t file) {
+    write_dataset(file, "vertex", vertex, 1, H5T_NATIVE_INT);
+  });
 }
 
 }  // namespace
@@ -300,8 +312,8 @@ void write_xdmf(const std::string& path, const std::vector<XdmfEntry>& entries) 
                          : d.shown == FieldIo::Shown::Scalar  ? "Scalar"
                                                               : nullptr;
       if (!type) continue;
-      x << "<Attribute Name=\"" << d.name << "\" AttributeType=\"" << type
-        << "\" Center=\"Node\">" << item(d) << "</Attribute>\n";
+      x << "<Attribute Name=\"" << d.name << "\" AttributeType=\"" << type << "\" Center=\"Node\">"
+        << item(d) << "</Attribute>\n";
     }
     x << "</Grid>\n";
   }

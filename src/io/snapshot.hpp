@@ -27,7 +27,7 @@ struct SnapshotData {
   int dimension = 2;
   double time = 0;
   long step = 0;
-  int index = 0;                 // snapshot number
+  int index = 0;                            // snapshot number
   int escaped_soil = 0, escaped_fluid = 0;  // particles removed so far for leaving the domain
   std::vector<SnapshotField> fields;
   // Tables with their own row count (not one row per particle), stored as datasets "table_NAME":
@@ -61,7 +61,8 @@ void write_snapshot(const std::string& path, const SnapshotData& s);
 // GeoSPH snapshot.
 SnapshotData read_snapshot(const std::string& path);
 // Only the time and the particle count (cheap: no datasets read). False if not a snapshot.
-bool read_snapshot_header(const std::string& path, double& time, std::size_t& particles, bool& soil);
+bool read_snapshot_header(const std::string& path, double& time, std::size_t& particles,
+                          bool& soil);
 
 // One snapshot in the index: its file, time, size and the datasets ParaView is shown.
 struct XdmfEntry {

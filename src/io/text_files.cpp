@@ -1,8 +1,9 @@
 #include "io/text_files.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
-#include <unistd.h>
 
 #include "util/error.hpp"
 

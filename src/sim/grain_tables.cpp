@@ -51,7 +51,8 @@ void System<D>::build_grain_tables(double rmin, double rmax) {
     const GrainBoxSpec& b = c.dem.box;
     BoxControl bc;
     for (int k = 0; k < nw; ++k)
-      if (c.dem.walls[k].box_axis >= 0) bc.wall[c.dem.walls[k].box_axis][c.dem.walls[k].box_side] = k;
+      if (c.dem.walls[k].box_axis >= 0)
+        bc.wall[c.dem.walls[k].box_axis][c.dem.walls[k].box_side] = k;
     for (int a = 0; a < D; ++a) {
       bc.mode[a] = b.mode[a];
       bc.stress[a] = Real(b.stress[a]);

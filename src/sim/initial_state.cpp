@@ -43,10 +43,12 @@ void System<D>::fill_particles(const HostParticles& hp) {
   auto kind = Kokkos::create_mirror_view(P_.kind);
   // A fluid region's hydrostatic pressure counts depth from its own top in the particle's lattice
   // column (a sloping water table, as under a sloping ground surface, keeps its slope; a flat top
-  // is one level). Columns are counted from the region's lowest corner (set_initial_stress says why).
+  // is one level). Columns are counted from the region's lowest corner (set_initial_stress says
+  // why).
   std::vector<std::array<double, 2>> corner(c.regions.size(), {1e300, 1e300});
   for (int i = 0; i < n; ++i)
-    for (int a = 0; a < D - 1; ++a) corner[hp.region[i]][a] = std::min(corner[hp.region[i]][a], double(hp.x[i][a]));
+    for (int a = 0; a < D - 1; ++a)
+      corner[hp.region[i]][a] = std::min(corner[hp.region[i]][a], double(hp.x[i][a]));
   auto column_of = [&](int i) {
     const auto& o = corner[hp.region[i]];
     return std::array<long long, 3>{hp.region[i], std::llround((hp.x[i][0] - o[0]) / dp),
@@ -106,7 +108,6 @@ void System<D>::fill_particles(const HostParticles& hp) {
     Kokkos::deep_copy(P_.friction_load, Real(-1));  // no wall load yet (soil/soil_rates.cpp)
     set_initial_stress(hp);
   }
-
 }
 
 template <int D>
@@ -122,7 +123,8 @@ void System<D>::warn_geostatic_yield(const SoilSpec& s, const DruckerPrager& con
   for (int k = 0; k < 60; ++k) (f(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
   std::ostringstream w;
   w.precision(3);
-  w << "[materials." << s.name << "]: the geostatic K0 = " << K0 << (s.K0 > 0 ? "" : " (nu / (1 - nu))")
+  w << "[materials." << s.name << "]: the geostatic K0 = " << K0
+    << (s.K0 > 0 ? "" : " (nu / (1 - nu))")
     << " lies outside its Drucker-Prager cone (phi = " << s.phi << " deg, " << s.cone
     << "): the soil starts at yield where its cohesion does not hold it; K0 >= " << hi
     << " starts inside (Jaky's 1 - sin(phi) = " << 1 - std::sin(s.phi * math::pi / 180) << ")";
@@ -158,20 +160,24 @@ void System<D>::set_initial_stress(const HostParticles& hp) {
                                    D == 3 ? std::llround((hp.x[i][1] - x0[1]) / dp) : 0};
       auto it = water_top.find(key);
       const double top = hp.x[i][D - 1] + 0.5 * dp;
-      if (it == water_top.end()) water_top[key] = top;
-      else it->second = std::max(it->second, top);
+      if (it == water_top.end())
+        water_top[key] = top;
+      else
+        it->second = std::max(it->second, top);
     }
   const double rho_w = case_.coupling.active ? case_.fluids[case_.coupling.water].density : 0.0;
   auto sigma = Kokkos::create_mirror_view(P_.sigma);
   Kokkos::deep_copy(sigma, Real(0));
   for (auto& col : columns) {
     auto& ids = col.second;
-    std::sort(ids.begin(), ids.end(), [&](int a, int b) { return hp.x[a][D - 1] > hp.x[b][D - 1]; });
+    std::sort(ids.begin(), ids.end(),
+              [&](int a, int b) { return hp.x[a][D - 1] > hp.x[b][D - 1]; });
     const auto top = water_top.find(col.first);
     double above = 0;  // weight per unit area of the rows above
     for (int i : ids) {
       const SoilSpec& s = case_.soils[hp.material[i]];
-      const bool submerged = top != water_top.end() && hp.x[i][D - 1] < top->second && s.saturable();
+      const bool submerged =
+          top != water_top.end() && hp.x[i][D - 1] < top->second && s.saturable();
       const double own = s.density * (submerged ? 1 - rho_w / s.grain_density : 1.0) * g * dp;
       const double sv = -(above + 0.5 * own);
       above += own;
@@ -207,11 +213,14 @@ void System<D>::seed_grains(double* rmin_out, double* rmax_out) {
         x(i, a) = Real(s.x[a]);
         v(i, a) = Real(s.v[a]);
       }
-      if (D == 3) for (int a = 0; a < 3; ++a) w(i, a) = Real(s.w[a]);
-      else w(i, 0) = Real(s.w[2]);
+      if (D == 3)
+        for (int a = 0; a < 3; ++a) w(i, a) = Real(s.w[a]);
+      else
+        w(i, 0) = Real(s.w[2]);
       const double rho = c.dem.materials[s.mat].density;
       // spheres in 3D; disks of unit thickness (1 m) in 2D
-      const double mass = D == 3 ? rho * 4.0 / 3.0 * M_PI * s.r * s.r * s.r : rho * M_PI * s.r * s.r;
+      const double mass =
+          D == 3 ? rho * 4.0 / 3.0 * M_PI * s.r * s.r * s.r : rho * M_PI * s.r * s.r;
       r(i) = Real(s.r);
       m(i) = Real(mass);
       I(i) = Real((D == 3 ? 0.4 : 0.5) * mass * s.r * s.r);
@@ -233,10 +242,10 @@ void System<D>::seed_grains(double* rmin_out, double* rmax_out) {
   *rmax_out = rmax;
 }
 
-#define GEOSPH_INITIAL_STATE(D)                                                       \
-  template void System<D>::fill_particles(const HostParticles&);                      \
+#define GEOSPH_INITIAL_STATE(D)                                                         \
+  template void System<D>::fill_particles(const HostParticles&);                        \
   template void System<D>::warn_geostatic_yield(const SoilSpec&, const DruckerPrager&); \
-  template void System<D>::set_initial_stress(const HostParticles&);                  \
+  template void System<D>::set_initial_stress(const HostParticles&);                    \
   template void System<D>::seed_grains(double*, double*);
 GEOSPH_INITIAL_STATE(2)
 GEOSPH_INITIAL_STATE(3)

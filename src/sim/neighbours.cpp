@@ -20,7 +20,8 @@ void System<D>::build_sph_grids() {
       per[a] = c.periodic[a];
     }
     // The rows' cells are (support + skin) / reach wide and a periodic axis must hold 2 reach + 1
-    // of them: a narrow periodic axis gets the skin that fits (none when even the support is tight).
+    // of them: a narrow periodic axis gets the skin that fits (none when even the support is
+    // tight).
     skin_ = c.neighbour_skin * support;
     for (int a = 0; a < D; ++a) {
       const int reach = CellGrid<D>::reach;
@@ -36,14 +37,16 @@ void System<D>::build_sph_grids() {
     }
     const int reach = CellGrid<D>::reach;
     for (int a = 0; a < D; ++a)
-      if (per[a] && (grid_.nc[a] < 2 * reach + 1 || (c.coupling.active && grid_c_.nc[a] < 2 * reach + 1)))
-        throw InputError(c.file + ": [domain] periodic axis " + std::to_string(a) + " must be at least " +
-                         std::to_string((2 * reach + 1) * (c.coupling.active ? support_c : support) / reach) +
-                         " m long for this h" + (c.coupling.active ? " and [coupling] h_ratio" : ""));
+      if (per[a] &&
+          (grid_.nc[a] < 2 * reach + 1 || (c.coupling.active && grid_c_.nc[a] < 2 * reach + 1)))
+        throw InputError(
+            c.file + ": [domain] periodic axis " + std::to_string(a) + " must be at least " +
+            std::to_string((2 * reach + 1) * (c.coupling.active ? support_c : support) / reach) +
+            " m long for this h" + (c.coupling.active ? " and [coupling] h_ratio" : ""));
     if (grid_.ncells < 0 || grid_.ncells > 200000000)
-      throw InputError(c.file + ": [domain] is too large for dp (over 2e8 cells): shrink it or raise dp");
+      throw InputError(c.file +
+                       ": [domain] is too large for dp (over 2e8 cells): shrink it or raise dp");
   }
-
 }
 
 template <int D>
@@ -80,8 +83,10 @@ void System<D>::build_grain_grid(double rmax) {
   const Case& c = case_;
   bool per[3] = {false, false, false};
   for (int a = 0; a < D; ++a) per[a] = c.periodic[a];
-  grain_grid_ = make_cell_grid<D>(c.domain_min.data(), c.domain_max.data(), per, 2 * rmax + grain_skin_);
-  if (grain_grid_.ncells < 0) throw InputError(c.file + ": [domain] is too large for the grains' cell grid");
+  grain_grid_ =
+      make_cell_grid<D>(c.domain_min.data(), c.domain_max.data(), per, 2 * rmax + grain_skin_);
+  if (grain_grid_.ncells < 0)
+    throw InputError(c.file + ": [domain] is too large for the grains' cell grid");
   for (int a = 0; a < D; ++a)
     if (per[a] && grain_grid_.nc[a] < 2 * CellGrid<D>::reach + 1)
       throw InputError(c.file + ": [domain] periodic axis " + std::to_string(a) +
@@ -100,17 +105,18 @@ void System<D>::rebuild_table() {
   if (most > G_.slots) {
     std::ostringstream m;
     m << "t = " << time_ << " s (step " << step_ << "): a grain has " << most
-      << " neighbours within its radius sum plus the skin (" << grain_skin_ << " m) but the table holds "
-      << G_.slots << " per grain: raise [dem] contact_slots (or lower [dem] skin)";
+      << " neighbours within its radius sum plus the skin (" << grain_skin_
+      << " m) but the table holds " << G_.slots
+      << " per grain: raise [dem] contact_slots (or lower [dem] skin)";
     throw RunError(m.str());
   }
 }
 
-#define GEOSPH_NEIGHBOURS(D)                        \
-  template void System<D>::build_sph_grids();       \
-  template void System<D>::update_neighbours();     \
-  template bool System<D>::rows_outrun() const;     \
-  template void System<D>::build_coupling_grids();  \
+#define GEOSPH_NEIGHBOURS(D)                         \
+  template void System<D>::build_sph_grids();        \
+  template void System<D>::update_neighbours();      \
+  template bool System<D>::rows_outrun() const;      \
+  template void System<D>::build_coupling_grids();   \
   template void System<D>::build_grain_grid(double); \
   template void System<D>::rebuild_table();
 GEOSPH_NEIGHBOURS(2)

@@ -4,7 +4,6 @@
 // run_pass only runs the pass. Host mirrors: a debug build's price, never a release build's.
 #pragma once
 #include <Kokkos_Core.hpp>
-
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -61,7 +60,8 @@ Hashes hash_fields(const Store& S, int n, const char* const (&labels)[N], FieldM
     };
     const int rows = std::min<int>(n, int(m.extent(0)));
     for (int i = 0; i < rows; ++i) {
-      if constexpr (int(V::rank) == 1) mix(m(i));
+      if constexpr (int(V::rank) == 1)
+        mix(m(i));
       else
         for (std::size_t k = 0; k < m.extent(1); ++k) mix(m(i, k));
     }

@@ -1,7 +1,8 @@
 #include "sim/run.hpp"
 
-#include <Kokkos_Core.hpp>
+#include <unistd.h>
 
+#include <Kokkos_Core.hpp>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -12,14 +13,13 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
-#include <unistd.h>
 
 #include "case/resolved_case.hpp"
 #include "geosph_version.hpp"
 #include "io/snapshot.hpp"
 #include "io/text_files.hpp"
-#include "sim/system.hpp"
 #include "sim/soil_report.hpp"
+#include "sim/system.hpp"
 #include "util/error.hpp"
 
 namespace fs = std::filesystem;
@@ -44,9 +44,12 @@ std::string snapshot_name(int index) {
 std::string format_seconds(double s) {
   std::ostringstream o;
   if (!std::isfinite(s)) return "?";
-  if (s < 120) o << std::fixed << std::setprecision(0) << s << " s";
-  else if (s < 7200) o << std::fixed << std::setprecision(1) << s / 60 << " min";
-  else o << std::fixed << std::setprecision(1) << s / 3600 << " h";
+  if (s < 120)
+    o << std::fixed << std::setprecision(0) << s << " s";
+  else if (s < 7200)
+    o << std::fixed << std::setprecision(1) << s / 60 << " min";
+  else
+    o << std::fixed << std::setprecision(1) << s / 3600 << " h";
   return o.str();
 }
 
@@ -63,7 +66,8 @@ std::string probes_csv(const RunResult& r) {
 }
 
 // Rows of an earlier probes.csv up to time t (a restart continues the same table).
-std::vector<std::vector<double>> earlier_probes(const std::string& path, std::size_t cols, double t) {
+std::vector<std::vector<double>> earlier_probes(const std::string& path, std::size_t cols,
+                                                double t) {
   std::vector<std::vector<double>> rows;
   std::ifstream in(path);
   std::string line;
@@ -84,7 +88,8 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
   RunResult r;
   std::error_code ec;
   fs::create_directories(opt.out_dir, ec);
-  if (ec) throw InputError(opt.out_dir + ": cannot create the output folder (" + ec.message() + ")");
+  if (ec)
+    throw InputError(opt.out_dir + ": cannot create the output folder (" + ec.message() + ")");
   const fs::path out(opt.out_dir);
 
   System<D> sim(c);
@@ -165,7 +170,8 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
 
   if (!opt.quiet) {
     std::cerr << "geosph: " << sim.describe(opt.out_dir) << "\n";
-    for (const std::string& w : sim.warnings()) std::cerr << "geosph: warning: " << c.file << ": " << w << "\n";
+    for (const std::string& w : sim.warnings())
+      std::cerr << "geosph: warning: " << c.file << ": " << w << "\n";
   }
   const bool tty = !opt.quiet && ::isatty(2);
   const double t_start = sim.time();
@@ -214,10 +220,12 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
       std::ostringstream line;
       line << "t = " << std::setprecision(4) << std::fixed << sim.time() << " / " << c.t_end
            << " s  step " << sim.step() << "  dt " << std::scientific << std::setprecision(2) << dt
-           << "  " << std::fixed << std::setprecision(2) << rate / 1e6 << " M particle-steps/s  ETA "
-           << format_seconds(eta);
-      if (tty) std::cerr << "\r" << line.str() << "\033[K" << std::flush;
-      else std::cerr << line.str() << "\n";
+           << "  " << std::fixed << std::setprecision(2) << rate / 1e6
+           << " M particle-steps/s  ETA " << format_seconds(eta);
+      if (tty)
+        std::cerr << "\r" << line.str() << "\033[K" << std::flush;
+      else
+        std::cerr << line.str() << "\n";
     }
   }
   if (tty) std::cerr << "\n";
@@ -258,8 +266,14 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
     e.min = std::numeric_limits<double>::infinity();
     for (const auto& row : r.probes) {
       const double v = row[k + 1];
-      if (v > e.max) { e.max = v; e.t_max = row[0]; }
-      if (v < e.min) { e.min = v; e.t_min = row[0]; }
+      if (v > e.max) {
+        e.max = v;
+        e.t_max = row[0];
+      }
+      if (v < e.min) {
+        e.min = v;
+        e.t_min = row[0];
+      }
     }
     r.extremes.push_back(e);
   }
@@ -285,8 +299,9 @@ RunResult run_dim(const Case& c, const RunOptions& opt) {
     j << "  \"probe_extremes\": {";
     for (std::size_t k = 0; k < r.extremes.size(); ++k) {
       const RunResult::Extreme& e = r.extremes[k];
-      j << (k ? ", " : "") << "\"" << json_escape(r.probe_names[e.probe]) << "\": {\"max\": " << e.max
-        << ", \"t_max\": " << e.t_max << ", \"min\": " << e.min << ", \"t_min\": " << e.t_min << "}";
+      j << (k ? ", " : "") << "\"" << json_escape(r.probe_names[e.probe])
+        << "\": {\"max\": " << e.max << ", \"t_max\": " << e.t_max << ", \"min\": " << e.min
+        << ", \"t_min\": " << e.t_min << "}";
     }
     j << "},\n";
   }
@@ -319,15 +334,17 @@ std::string check_dim(const Case& c) {
       << "particles: " << sim.particles() << " (wall " << sim.walls() << ", soil " << sim.soil()
       << ", fluid " << sim.fluid() << ")\n"
       << "speed of sound (largest of fluid c0 and soil P-wave): " << sim.sound_speed() << " m/s\n"
-      << "first dt: " << std::scientific << std::setprecision(3) << dt << " s\n" << std::defaultfloat;
+      << "first dt: " << std::scientific << std::setprecision(3) << dt << " s\n"
+      << std::defaultfloat;
   if (sim.has_grains())
     o << sim.owned().grain << " grains\n"
-      << "time step: " << std::scientific << std::setprecision(3) << dt << " s (" << std::defaultfloat
-      << dt / sim.grain_critical_time() << " x the Rayleigh time " << sim.grain_critical_time() << " s), skin "
-      << sim.grain_skin() << " m\n";
-  o << "estimated cost: about " << steps << " steps, " << std::setprecision(3) << steps * sim.particles()
-    << " particle-steps, roughly " << format_seconds(steps * per_step) << " on " << backend_threads() << " "
-    << backend_name() << " thread(s) (from " << timed << " timed steps"
+      << "time step: " << std::scientific << std::setprecision(3) << dt << " s ("
+      << std::defaultfloat << dt / sim.grain_critical_time() << " x the Rayleigh time "
+      << sim.grain_critical_time() << " s), skin " << sim.grain_skin() << " m\n";
+  o << "estimated cost: about " << steps << " steps, " << std::setprecision(3)
+    << steps * sim.particles() << " particle-steps, roughly " << format_seconds(steps * per_step)
+    << " on " << backend_threads() << " " << backend_name() << " thread(s) (from " << timed
+    << " timed steps"
     << (sim.has_sph() ? "; dt shrinks as the flow speeds up, output adds to it" : "") << ")\n";
   return o.str();
 }
@@ -347,6 +364,8 @@ RunResult run_case(const Case& c, const RunOptions& opt) {
   return c.dimension == 2 ? run_dim<2>(c, opt) : run_dim<3>(c, opt);
 }
 
-std::string check_case(const Case& c) { return c.dimension == 2 ? check_dim<2>(c) : check_dim<3>(c); }
+std::string check_case(const Case& c) {
+  return c.dimension == 2 ? check_dim<2>(c) : check_dim<3>(c);
+}
 
 }  // namespace geosph

@@ -11,20 +11,21 @@
 namespace geosph {
 
 struct RunOptions {
-  std::string out_dir;       // output folder (created)
-  std::string restart;       // snapshot to continue from, or empty
-  bool quiet = false;        // no progress output (tests)
+  std::string out_dir;  // output folder (created)
+  std::string restart;  // snapshot to continue from, or empty
+  bool quiet = false;   // no progress output (tests)
 };
 
 struct RunResult {
-  int status = 0;            // 0 finished, 130/143 interrupted by a signal
-  long steps = 0;            // steps taken in this run
-  double time = 0;           // simulated time reached
+  int status = 0;   // 0 finished, 130/143 interrupted by a signal
+  long steps = 0;   // steps taken in this run
+  double time = 0;  // simulated time reached
   int particles = 0;
   int walls = 0, soil = 0, fluid = 0;  // particles by kind
-  double wall_seconds = 0;   // step loop only
+  double wall_seconds = 0;             // step loop only
   double particle_steps_per_second = 0;
-  double failure_angle_deg = -1;  // soil cases: the failure-surface angle at the end, -1 if none found
+  double failure_angle_deg =
+      -1;  // soil cases: the failure-surface angle at the end, -1 if none found
   // ... and in the first snapshot of this run that shows one (the first failure: the active wedge
   // before the retrogressive failures that follow), with that snapshot's time; -1 if none
   double first_failure_angle_deg = -1, first_failure_time = -1;

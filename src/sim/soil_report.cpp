@@ -43,7 +43,8 @@ void deposit_fronts(const SnapshotData& s, double across, SoilReport& r) {
   std::vector<double> B(std::size_t(count), 0.0), T(std::size_t(count), 0.0);
   for (const auto& [x, v] : xv) {
     const long n = long(std::floor(x / delta));
-    for (long k = n; k <= n + 1; ++k) B[std::size_t(k - first)] += v * tf::node_share(x, double(k) * delta, delta);
+    for (long k = n; k <= n + 1; ++k)
+      B[std::size_t(k - first)] += v * tf::node_share(x, double(k) * delta, delta);
   }
   for (long k = 0; k < count; ++k) T[std::size_t(k)] = tf::node_thickness(B.data(), count, k);
   auto t = [&](double x) { return tf::at(T.data(), first, count, delta, x); };
@@ -126,8 +127,10 @@ SoilReport soil_report(const Case& c, const SnapshotData& s) {
     m << "failure surface: " << std::fixed << std::setprecision(1) << r.failure_angle_deg
       << " deg from the horizontal (edge of the unmoved soil over " << r.rows << " rows)";
     if (!c.soils.empty())
-      m << "; shear band of Arthur et al. 45 + (phi + psi)/4 = " << 45 + 0.25 * (c.soils[0].phi + c.soils[0].psi)
-        << " deg, between Roscoe 45 + psi/2 and Coulomb 45 + phi/2 = " << 45 + 0.5 * c.soils[0].phi << " deg";
+      m << "; shear band of Arthur et al. 45 + (phi + psi)/4 = "
+        << 45 + 0.25 * (c.soils[0].phi + c.soils[0].psi)
+        << " deg, between Roscoe 45 + psi/2 and Coulomb 45 + phi/2 = " << 45 + 0.5 * c.soils[0].phi
+        << " deg";
   } else {
     m << "failure surface: none found (no rows with both moved and unmoved soil)";
   }

@@ -24,7 +24,7 @@
 namespace geosph {
 
 struct SoilReport {
-  std::string profile_csv;   // x, surface, particles
+  std::string profile_csv;  // x, surface, particles
   bool has_failure_surface = false;
   double failure_angle_deg = 0;  // from the horizontal
   int rows = 0;                  // rows in the fit
@@ -36,7 +36,7 @@ struct SoilReport {
   static constexpr const char* deposit_names[fronts] = {"deposit_front_1pct", "deposit_front_5pct",
                                                         "deposit_front_10pct"};
   double deposit_front[fronts] = {-1, -1, -1};
-  std::string message;           // one line for the console
+  std::string message;  // one line for the console
 };
 
 SoilReport soil_report(const Case& c, const SnapshotData& s);

@@ -47,7 +47,8 @@ void System<D>::build_sph_tables(const HostParticles& hp) {
   for (std::size_t k = 0; k < c.fluids.size(); ++k) {
     const double rho0 = c.fluids[k].density, gam = c.fluids[k].gamma;
     const int gi = (gam == std::floor(gam) && gam >= 1 && gam <= 16) ? int(gam) : 0;
-    fh(k) = FluidMaterial{Real(rho0), Real(c0_[k]), Real(gam), Real(c0_[k] * c0_[k] * rho0 / gam), gi};
+    fh(k) =
+        FluidMaterial{Real(rho0), Real(c0_[k]), Real(gam), Real(c0_[k] * c0_[k] * rho0 / gam), gi};
   }
   Kokkos::deep_copy(fluids_, fh);
   soils_ = SoilTable("geosph::soils", std::max<std::size_t>(c.soils.size(), 1));
@@ -55,7 +56,7 @@ void System<D>::build_sph_tables(const HostParticles& hp) {
   for (std::size_t k = 0; k < c.soils.size(); ++k) {
     const SoilSpec& s = c.soils[k];
     const double deg = math::pi / 180;
-    const DruckerPragerFit fit = s.cone == "plane_strain" ? DruckerPragerFit::PlaneStrain
+    const DruckerPragerFit fit = s.cone == "plane_strain"  ? DruckerPragerFit::PlaneStrain
                                  : s.cone == "compression" ? DruckerPragerFit::Compression
                                  : s.cone == "extension"   ? DruckerPragerFit::Extension
                                                            : DruckerPragerFit::Inscribed;
@@ -74,12 +75,22 @@ void System<D>::build_sph_tables(const HostParticles& hp) {
       if (k_perm == 0 && s.hydraulic_conductivity > 0)
         k_perm = s.hydraulic_conductivity * w.viscosity / (w.density * (gmag > 0 ? gmag : 9.81));
       if (k_perm == 0 && s.grain_diameter > 0)
-        k_perm = std::pow(s.porosity, 3) * s.grain_diameter * s.grain_diameter / (150 * std::pow(1 - s.porosity, 2));
+        k_perm = std::pow(s.porosity, 3) * s.grain_diameter * s.grain_diameter /
+                 (150 * std::pow(1 - s.porosity, 2));
       ratio = s.saturable() ? w.density / s.grain_density : 0.0;
     }
-    sh(k) = SoilMaterial{Real(s.density),    el, DruckerPrager::make(s.c, s.phi * deg, s.psi * deg, fit),
-                         Real(cp),           Real(s.as_epsilon), Real(s.as_n), Real(s.alpha), Real(s.beta),
-                         Real(s.grain_density), Real(s.grain_diameter), Real(k_perm), Real(ratio),
+    sh(k) = SoilMaterial{Real(s.density),
+                         el,
+                         DruckerPrager::make(s.c, s.phi * deg, s.psi * deg, fit),
+                         Real(cp),
+                         Real(s.as_epsilon),
+                         Real(s.as_n),
+                         Real(s.alpha),
+                         Real(s.beta),
+                         Real(s.grain_density),
+                         Real(s.grain_diameter),
+                         Real(k_perm),
+                         Real(ratio),
                          s.fixed ? 1 : 0};
   }
   Kokkos::deep_copy(soils_, sh);
@@ -91,7 +102,8 @@ void System<D>::build_sph_tables(const HostParticles& hp) {
                           : w.slip == Slip::FreeSlip ? WallSlip::FreeSlip
                                                      : WallSlip::Friction;
     const double rho_ref = w.fluid >= 0 ? c.fluids[w.fluid].density : wall_mass_density(c);
-    wh(k) = WallMaterial{slip, w.sieve ? -1 : w.fluid, Real(w.friction), Real(rho_ref), w.motion, w.sieve ? 1 : 0};
+    wh(k) = WallMaterial{slip,     w.sieve ? -1 : w.fluid, Real(w.friction), Real(rho_ref),
+                         w.motion, w.sieve ? 1 : 0};
     prm_.friction_walls = prm_.friction_walls || slip == WallSlip::Friction;
     prm_.sieve_walls = prm_.sieve_walls || w.sieve;
   }
@@ -131,10 +143,12 @@ void System<D>::build_sph_tables(const HostParticles& hp) {
   prm_.gradient_correction = c.gradient_correction;
   if (c.coupling.active) {
     cp_.porosity_kernel = SmoothingKernel<D>::make(
-        c.kernel == "cubic_spline" ? KernelType::CubicSpline : KernelType::WendlandC2, Real(c.coupling.h_ratio * h));
+        c.kernel == "cubic_spline" ? KernelType::CubicSpline : KernelType::WendlandC2,
+        Real(c.coupling.h_ratio * h));
     cp_.kernel = prm_.kernel;
     cp_.gravity = prm_.gravity;
-    cp_.model = c.coupling.model == CouplingModel::Seed003Eq8 ? InteractionModel::Seed003Eq8 : InteractionModel::Mixture;
+    cp_.model = c.coupling.model == CouplingModel::Seed003Eq8 ? InteractionModel::Seed003Eq8
+                                                              : InteractionModel::Mixture;
     cp_.drag = c.coupling.drag == DragLaw::Darcy          ? DragModel::Darcy
                : c.coupling.drag == DragLaw::KozenyCarman ? DragModel::KozenyCarman
                : c.coupling.drag == DragLaw::Ergun        ? DragModel::Ergun
@@ -147,7 +161,6 @@ void System<D>::build_sph_tables(const HostParticles& hp) {
     cp_.mu = Real(c.fluids[c.coupling.water].viscosity);
     cp_.rho_w = Real(c.fluids[c.coupling.water].density);
   }
-
 }
 
 template void System<2>::build_sph_tables(const HostParticles&);

@@ -46,9 +46,11 @@ bool System<D>::remove_escaped() {
   const int total = escaped_soil_ + escaped_fluid_;
   if (total > case_.max_escaped_fraction * moving_made_) {
     std::ostringstream s;
-    s << "step " << step_ << " (t = " << time_ << " s): " << total << " soil and fluid particles have left the domain ("
-      << escaped_soil_ << " soil, " << escaped_fluid_ << " fluid), more than [domain] max_escaped_fraction = "
-      << case_.max_escaped_fraction << " of the " << moving_made_ << " the case made; the last "
+    s << "step " << step_ << " (t = " << time_ << " s): " << total
+      << " soil and fluid particles have left the domain (" << escaped_soil_ << " soil, "
+      << escaped_fluid_
+      << " fluid), more than [domain] max_escaped_fraction = " << case_.max_escaped_fraction
+      << " of the " << moving_made_ << " the case made; the last "
       << (last.kind == Kind::Soil ? "soil" : "fluid") << " one at x = (";
     for (int a = 0; a < D; ++a) s << (a ? ", " : "") << last.x[a];
     s << "), v = (";
@@ -68,23 +70,31 @@ void System<D>::check_state() {
     if (scan_.bad < 0) return;
   }
   const int i = scan_.bad;
-  auto xi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(P_.x, i, Kokkos::ALL));
-  auto vi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(P_.v, i, Kokkos::ALL));
+  auto xi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                                Kokkos::subview(P_.x, i, Kokkos::ALL));
+  auto vi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                                Kokkos::subview(P_.v, i, Kokkos::ALL));
   auto ri = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(P_.rho, i));
   std::ostringstream s;
   s << "step " << step_ << " (t = " << time_ << " s): "
-    << (i < P_.n_wall ? "wall" : i < P_.soil_end() ? "soil" : "fluid")
+    << (i < P_.n_wall       ? "wall"
+        : i < P_.soil_end() ? "soil"
+                            : "fluid")
     << " particle " << i << " went bad: x = (";
   for (int a = 0; a < D; ++a) s << (a ? ", " : "") << xi(a);
   s << "), v = (";
   for (int a = 0; a < D; ++a) s << (a ? ", " : "") << vi(a);
   s << "), rho = " << ri() << ". ";
   bool finite = std::isfinite(double(ri()));
-  for (int a = 0; a < D; ++a) finite = finite && std::isfinite(double(xi(a))) && std::isfinite(double(vi(a)));
+  for (int a = 0; a < D; ++a)
+    finite = finite && std::isfinite(double(xi(a))) && std::isfinite(double(vi(a)));
   finite = finite && double(ri()) > 0;
-  s << (finite ? (i < P_.n_wall ? "A moving wall left the domain: enlarge [domain] to hold its path."
-                                : "It left the domain (a leak through a wall, or a domain too small; [domain] escaped = \"remove\" removes such particles).")
-               : "Its state is not finite or its density not positive (an unstable time step: lower sph.cfl?).");
+  s << (finite
+            ? (i < P_.n_wall ? "A moving wall left the domain: enlarge [domain] to hold its path."
+                             : "It left the domain (a leak through a wall, or a domain too small; "
+                               "[domain] escaped = \"remove\" removes such particles).")
+            : "Its state is not finite or its density not positive (an unstable time step: lower "
+              "sph.cfl?).");
   throw RunError(s.str());
 }
 
@@ -102,11 +112,14 @@ template <int D>
 void System<D>::fail_on_bad_grain() {
   const int i = first_bad_grain(G_, gp_);
   if (i < 0) return;
-  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(G_.x, i, Kokkos::ALL()));
-  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(G_.v, i, Kokkos::ALL()));
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                               Kokkos::subview(G_.x, i, Kokkos::ALL()));
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                               Kokkos::subview(G_.v, i, Kokkos::ALL()));
   auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(G_.id, i));
   std::ostringstream m;
-  m << "t = " << time_ << " s (step " << step_ << "): grain " << id() << " is not finite or left the domain: x = (";
+  m << "t = " << time_ << " s (step " << step_ << "): grain " << id()
+    << " is not finite or left the domain: x = (";
   for (int a = 0; a < D; ++a) m << (a ? ", " : "") << x(a);
   m << "), v = (";
   for (int a = 0; a < D; ++a) m << (a ? ", " : "") << v(a);
@@ -114,11 +127,11 @@ void System<D>::fail_on_bad_grain() {
   throw RunError(m.str());
 }
 
-#define GEOSPH_CHECKS(D)                                                \
-  template std::vector<EscapedParticle> System<D>::take_escaped();     \
-  template bool System<D>::remove_escaped();                            \
-  template void System<D>::check_state();                               \
-  template void System<D>::fail_on_unpaired(int) const;                 \
+#define GEOSPH_CHECKS(D)                                           \
+  template std::vector<EscapedParticle> System<D>::take_escaped(); \
+  template bool System<D>::remove_escaped();                       \
+  template void System<D>::check_state();                          \
+  template void System<D>::fail_on_unpaired(int) const;            \
   template void System<D>::fail_on_bad_grain();
 GEOSPH_CHECKS(2)
 GEOSPH_CHECKS(3)

@@ -18,8 +18,10 @@ namespace {
 constexpr int tensor6_order[6] = {0, 3, 4, 1, 5, 2};
 template <class V>
 const int* tensor_columns(const V& view) {
-  if constexpr (int(V::rank) == 2) return view.extent(1) == 6 ? tensor6_order : nullptr;
-  else return nullptr;
+  if constexpr (int(V::rank) == 2)
+    return view.extent(1) == 6 ? tensor6_order : nullptr;
+  else
+    return nullptr;
 }
 }  // namespace
 
@@ -44,7 +46,8 @@ void System<D>::capture_sph(SnapshotData& s) const {
     if (!io.dataset) return;
     s.fields.push_back(field_to_host(view, n, io, tensor_columns(view)));
   });
-  if (P_.soil_fields) {  // displacement from the reference position (soil; 0 elsewhere), not read back
+  if (P_.soil_fields) {  // displacement from the reference position (soil; 0 elsewhere), not read
+                         // back
     SnapshotField f;
     f.name = "displacement";
     f.shown = FieldIo::Shown::Vector;
@@ -96,7 +99,8 @@ template <int D>
 void System<D>::restore_sph(const SnapshotData& s) {
   const long escaped = long(s.escaped_soil) + s.escaped_fluid;
   if (s.escaped_soil < 0 || s.escaped_fluid < 0 || long(s.size()) + escaped != P_.n)
-    throw InputError("snapshot holds " + std::to_string(s.size()) + " particles (and " + std::to_string(escaped) +
+    throw InputError("snapshot holds " + std::to_string(s.size()) + " particles (and " +
+                     std::to_string(escaped) +
                      " removed for leaving the domain) but the case makes " + std::to_string(P_.n) +
                      " (same case, same dp?)");
   const int n = int(s.size());
@@ -105,7 +109,8 @@ void System<D>::restore_sph(const SnapshotData& s) {
     n_wall += s.kind()[i] == int(Kind::Wall);
     n_soil += s.kind()[i] == int(Kind::Soil);
   }
-  if (n_wall != P_.n_wall) throw InputError("snapshot's wall particle count differs from the case's");
+  if (n_wall != P_.n_wall)
+    throw InputError("snapshot's wall particle count differs from the case's");
   if (n_soil + s.escaped_soil != P_.n_soil)
     throw InputError("snapshot's soil particle count differs from the case's");
   P_.n = n;
@@ -117,13 +122,15 @@ void System<D>::restore_sph(const SnapshotData& s) {
                      " soil fields but the case " + (P_.soil_fields ? "has" : "has no") + " soil");
   if (s.has_porosity() != P_.coupling_fields)
     throw InputError(std::string("the snapshot ") + (s.has_porosity() ? "holds" : "lacks") +
-                     " the porosity but the case " + (P_.coupling_fields ? "couples" : "does not couple") +
-                     " soil and water");
+                     " the porosity but the case " +
+                     (P_.coupling_fields ? "couples" : "does not couple") + " soil and water");
   P_.for_each_field([&](const char*, auto& view, FieldIo io) {
     if (!io.dataset) return;
     const SnapshotField* f = s.find(io.dataset);
     if (!f && io.optional) return;
-    if (!f) throw InputError(std::string("the snapshot lacks the dataset '") + io.dataset + "' this case restarts from");
+    if (!f)
+      throw InputError(std::string("the snapshot lacks the dataset '") + io.dataset +
+                       "' this case restarts from");
     field_from_host(*f, n, view, tensor_columns(view));
   });
   time_ = s.time;
@@ -152,19 +159,23 @@ void System<D>::restore_sph(const SnapshotData& s) {
 
 template <int D>
 void System<D>::restore_grains(const SnapshotData& s) {
-  if (!s.has_grains()) throw InputError("the snapshot holds SPH particles, and the case holds grains");
+  if (!s.has_grains())
+    throw InputError("the snapshot holds SPH particles, and the case holds grains");
   if (int(s.size()) != G_.n)
     throw InputError("snapshot holds " + std::to_string(s.size()) + " grains but the case makes " +
                      std::to_string(G_.n) + " (same case?)");
   G_.for_each_field([&](const char*, auto& view, FieldIo io) {
     if (!io.dataset) return;
     const SnapshotField* f = s.find(io.dataset);
-    if (!f) throw InputError(std::string("the snapshot lacks the dataset '") + io.dataset + "' a grain restart needs");
+    if (!f)
+      throw InputError(std::string("the snapshot lacks the dataset '") + io.dataset +
+                       "' a grain restart needs");
     field_from_host(*f, G_.n, view);
   });
   const SnapshotField* walls = s.table("walls");
   if (!walls || walls->integer || walls->cols != 6 || int(walls->real.size()) != 6 * gp_.n_walls)
-    throw InputError("the snapshot's wall table does not match the case's " + std::to_string(gp_.n_walls) + " walls");
+    throw InputError("the snapshot's wall table does not match the case's " +
+                     std::to_string(gp_.n_walls) + " walls");
   auto wh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), gp_.walls);
   for (int k = 0; k < gp_.n_walls; ++k)
     for (int a = 0; a < 3; ++a) {
@@ -183,7 +194,8 @@ void System<D>::restore_grains(const SnapshotData& s) {
   for (int i = 0; i < G_.n; ++i)
     for (int k = 0; k < nn(i); ++k) {
       auto it = where.find(nid(i, k));
-      if (it == where.end()) throw InputError("the snapshot's contact table names a grain it does not hold");
+      if (it == where.end())
+        throw InputError("the snapshot's contact table names a grain it does not hold");
       nbr(i, k) = it->second;
     }
   Kokkos::deep_copy(G_.nbr, nbr);
@@ -219,8 +231,10 @@ SnapshotField System<D>::contact_network() const {
       for (int a = 0; a < D; ++a) {
         d[a] = double(x(j, a)) - double(x(i, a));
         if (gp_.periodic[a]) {
-          if (d[a] > 0.5 * gp_.length[a]) d[a] -= gp_.length[a];
-          else if (d[a] < -0.5 * gp_.length[a]) d[a] += gp_.length[a];
+          if (d[a] > 0.5 * gp_.length[a])
+            d[a] -= gp_.length[a];
+          else if (d[a] < -0.5 * gp_.length[a])
+            d[a] += gp_.length[a];
         }
         dist2 += d[a] * d[a];
       }
@@ -237,18 +251,19 @@ SnapshotField System<D>::contact_network() const {
       t.real.push_back(Real(id(j)));
       t.real.push_back(Real(fn));
       t.real.push_back(Real(std::sqrt(std::max(0.0, f2 - fn * fn))));
-      for (int a = 0; a < 3; ++a) t.real.push_back(Real(a < D ? double(x(i, a)) + la * d[a] / dist : 0.0));
+      for (int a = 0; a < 3; ++a)
+        t.real.push_back(Real(a < D ? double(x(i, a)) + la * d[a] / dist : 0.0));
     }
   return t;
 }
 
-#define GEOSPH_STATE_IO(D)                                           \
-  template SnapshotData System<D>::capture(int) const;              \
-  template void System<D>::capture_sph(SnapshotData&) const;        \
-  template void System<D>::capture_grains(SnapshotData&) const;     \
-  template void System<D>::restore(const SnapshotData&);            \
-  template void System<D>::restore_sph(const SnapshotData&);        \
-  template void System<D>::restore_grains(const SnapshotData&);     \
+#define GEOSPH_STATE_IO(D)                                      \
+  template SnapshotData System<D>::capture(int) const;          \
+  template void System<D>::capture_sph(SnapshotData&) const;    \
+  template void System<D>::capture_grains(SnapshotData&) const; \
+  template void System<D>::restore(const SnapshotData&);        \
+  template void System<D>::restore_sph(const SnapshotData&);    \
+  template void System<D>::restore_grains(const SnapshotData&); \
   template SnapshotField System<D>::contact_network() const;
 GEOSPH_STATE_IO(2)
 GEOSPH_STATE_IO(3)

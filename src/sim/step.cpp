@@ -35,18 +35,22 @@ void System<D>::advance(double dt) {
     pass(passes::move_walls, [&] { move_walls(P_, walls_, motions_, time_, t_end, false); });
   }
   if (has_grains_) {
-    pass(passes::kick_drift, [&] { moved2 = kick_drift(G_, gp_, dt); });  // v += dt/2 f/m, x += dt v
-    if (grain_moving_walls_) move_walls(gp_, dt);                          // plane walls: p += u dt
+    pass(passes::kick_drift,
+         [&] { moved2 = kick_drift(G_, gp_, dt); });  // v += dt/2 f/m, x += dt v
+    if (grain_moving_walls_) move_walls(gp_, dt);     // plane walls: p += u dt
   }
   time_ = t_end;
   ++step_;
   if (has_grains_) {
     if (moved2 >= bad_move) fail_on_bad_grain();
     if (moved2 > Real(0.25 * grain_skin_ * grain_skin_)) rebuild_table();  // neighbours
-    if (grain_preparing_ && time_ >= case_.dem.preparation_end - 1e-12) use_grain_laws(false);  // once
-    pass(passes::grain_forces, [&] { grain_forces(G_, gp_, dt); });  // pairs, then each grain's sums
-    pass(passes::kick, [&] { kick(G_, dt); });                         // v += dt/2 f/m
-    pass(passes::servo_walls, [&] { control_walls(G_, gp_, time_, dt); });  // wall loads, servo speeds
+    if (grain_preparing_ && time_ >= case_.dem.preparation_end - 1e-12)
+      use_grain_laws(false);  // once
+    pass(passes::grain_forces,
+         [&] { grain_forces(G_, gp_, dt); });   // pairs, then each grain's sums
+    pass(passes::kick, [&] { kick(G_, dt); });  // v += dt/2 f/m
+    pass(passes::servo_walls,
+         [&] { control_walls(G_, gp_, time_, dt); });  // wall loads, servo speeds
   }
   if (has_sph_) check_state();  // state scan, escaped particles
 }
@@ -60,15 +64,20 @@ void System<D>::evaluate_forces(double t) {
   if (!hold_neighbours_) pass(passes::neighbours, [&] { update_neighbours(); });
   if (coupled()) {  // porosity first: the water's pressure and the walls' extrapolation use it
     build_coupling_grids();
-    pass(passes::porosity_pass, [&] { compute_porosity(P_, grid_c_, grid_cs_, soils_, fluids_, walls_, cp_); });
+    pass(passes::porosity_pass,
+         [&] { compute_porosity(P_, grid_c_, grid_cs_, soils_, fluids_, walls_, cp_); });
   }
-  pass(passes::wall_state, [&] { extrapolate_wall_state(P_, grid_, fluids_, walls_, soils_, prm_); });
+  pass(passes::wall_state,
+       [&] { extrapolate_wall_state(P_, grid_, fluids_, walls_, soils_, prm_); });
   pass(passes::artificial_stress, [&] { compute_artificial_stress(P_, soils_); });
-  pass(passes::fluid_rates, [&] { compute_fluid_rates(P_, grid_, fluids_, walls_, prm_, fluid_scratch_); });
-  pass(passes::soil_rates, [&] { compute_soil_rates(P_, grid_, soils_, walls_, prm_, soil_scratch_); });
+  pass(passes::fluid_rates,
+       [&] { compute_fluid_rates(P_, grid_, fluids_, walls_, prm_, fluid_scratch_); });
+  pass(passes::soil_rates,
+       [&] { compute_soil_rates(P_, grid_, soils_, walls_, prm_, soil_scratch_); });
   if (coupled()) {
     cp_.dt = prm_.dt;
-    pass(passes::interaction, [&] { compute_interaction(P_, grid_, grid_s_, soils_, walls_, cp_); });
+    pass(passes::interaction,
+         [&] { compute_interaction(P_, grid_, grid_s_, soils_, walls_, cp_); });
   }
   pass(passes::wall_friction, [&] { apply_soil_wall_friction(P_, grid_, walls_, prm_); });
 }
@@ -83,7 +92,8 @@ void System<D>::soil_substeps_of(double dt) {
   for (int s = 0; s < k; ++s) {
     const double t0 = time_ + s * ds;
     pass(passes::predict, [&] { predict(P_, grid_, fluids_, soils_, Real(ds), Phases::Soil); });
-    pass(passes::move_walls, [&] { move_walls(P_, walls_, motions_, time_, t0 + 0.5 * ds, false); });
+    pass(passes::move_walls,
+         [&] { move_walls(P_, walls_, motions_, time_, t0 + 0.5 * ds, false); });
     evaluate_soil_forces(t0 + 0.5 * ds);
     pass(passes::correct, [&] { correct(P_, grid_, fluids_, soils_, Real(ds), Phases::Soil); });
   }
@@ -94,9 +104,11 @@ template <int D>
 void System<D>::evaluate_soil_forces(double t) {
   set_time(t);
   build_cell_list(grid_s_, P_.x, P_.soil_end());  // storage order: walls, then soil
-  pass(passes::wall_state, [&] { extrapolate_wall_state(P_, grid_s_, fluids_, walls_, soils_, prm_, true); });
+  pass(passes::wall_state,
+       [&] { extrapolate_wall_state(P_, grid_s_, fluids_, walls_, soils_, prm_, true); });
   pass(passes::artificial_stress, [&] { compute_artificial_stress(P_, soils_); });
-  pass(passes::soil_rates, [&] { compute_soil_rates(P_, grid_s_, soils_, walls_, prm_, soil_scratch_); });
+  pass(passes::soil_rates,
+       [&] { compute_soil_rates(P_, grid_s_, soils_, walls_, prm_, soil_scratch_); });
   pass(passes::held_coupling, [&] { add_held_coupling_force(P_, soils_); });
   pass(passes::wall_friction, [&] { apply_soil_wall_friction(P_, grid_s_, walls_, prm_); });
 }
@@ -113,7 +125,8 @@ void System<D>::reorder_if_due() {
 template <int D>
 void System<D>::initialise() {
   if (has_sph_) {
-    move_walls(P_, walls_, motions_, time_, time_, true);  // the walls' velocity and acceleration at t = 0
+    move_walls(P_, walls_, motions_, time_, time_,
+               true);  // the walls' velocity and acceleration at t = 0
     build_cell_list(grid_, P_.x, P_.n);
     reorder_by_cell(P_, grid_, reorder_scratch_);
     rows_stale_ = true;
@@ -153,7 +166,7 @@ void System<D>::set_time(double t) {
 template <int D>
 double System<D>::stable_dt(double c, double visc) const {
   const double h = prm_.kernel.h;
-  double dt = case_.cfl * h / (c + scan_.v_max);                          // acoustic / elastic CFL
+  double dt = case_.cfl * h / (c + scan_.v_max);  // acoustic / elastic CFL
   if (scan_.a_max > 0) dt = std::min(dt, case_.cfl * std::sqrt(h / scan_.a_max));  // force
   // viscous: 0.125 h^2 / nu with the artificial viscosity's nu = alpha h c / (2 (D + 2))
   if (visc > 0) dt = std::min(dt, 0.125 * h * h / (visc * h / (2 * (D + 2))));
@@ -174,17 +187,17 @@ int System<D>::soil_substeps(double dt) const {
   return std::max(1, int(std::ceil(dt / ds * (1 - 1e-12))));
 }
 
-#define GEOSPH_STEP(D)                                       \
-  template void System<D>::advance(double);                  \
-  template void System<D>::evaluate_forces(double);          \
-  template void System<D>::soil_substeps_of(double);         \
-  template void System<D>::evaluate_soil_forces(double);     \
-  template void System<D>::reorder_if_due();                 \
-  template void System<D>::initialise();                     \
-  template void System<D>::fill_pores();                     \
-  template void System<D>::set_time(double);                 \
+#define GEOSPH_STEP(D)                                        \
+  template void System<D>::advance(double);                   \
+  template void System<D>::evaluate_forces(double);           \
+  template void System<D>::soil_substeps_of(double);          \
+  template void System<D>::evaluate_soil_forces(double);      \
+  template void System<D>::reorder_if_due();                  \
+  template void System<D>::initialise();                      \
+  template void System<D>::fill_pores();                      \
+  template void System<D>::set_time(double);                  \
   template double System<D>::stable_dt(double, double) const; \
-  template double System<D>::next_dt() const;                \
+  template double System<D>::next_dt() const;                 \
   template int System<D>::soil_substeps(double) const;
 GEOSPH_STEP(2)
 GEOSPH_STEP(3)

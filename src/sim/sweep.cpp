@@ -35,7 +35,8 @@ std::string field(const std::string& s) {
 std::string sweep_csv(const std::string& key, const std::vector<Row>& rows, const Case& c) {
   std::ostringstream o;
   const bool soil = !rows.empty() && rows.front().r.soil > 0;
-  o << field("set_" + key) << ",dp,particles,wall,soil,fluid,steps,wall_seconds,particle_steps_per_second";
+  o << field("set_" + key)
+    << ",dp,particles,wall,soil,fluid,steps,wall_seconds,particle_steps_per_second";
   if (soil) {
     o << ",failure_angle_deg";
     for (const char* name : SoilReport::deposit_names) o << "," << name;
@@ -44,7 +45,8 @@ std::string sweep_csv(const std::string& key, const std::vector<Row>& rows, cons
     const RunResult& r0 = rows.front().r;
     for (const auto& n : r0.probe_names) o << "," << field(n);
     for (const auto& e : r0.extremes)
-      for (const char* part : {"_max", "_t_max", "_min", "_t_min"}) o << "," << field(r0.probe_names[e.probe] + part);
+      for (const char* part : {"_max", "_t_max", "_min", "_t_min"})
+        o << "," << field(r0.probe_names[e.probe] + part);
     for (const auto& pr : c.probes)
       if (pr.has_reference) o << "," << field(pr.name + "_error");
   }
@@ -64,7 +66,8 @@ std::string sweep_csv(const std::string& key, const std::vector<Row>& rows, cons
       o << ",";
       if (last && k + 1 < last->size()) o << (*last)[k + 1];
     }
-    for (const auto& e : r.extremes) o << "," << e.max << "," << e.t_max << "," << e.min << "," << e.t_min;
+    for (const auto& e : r.extremes)
+      o << "," << e.max << "," << e.t_max << "," << e.min << "," << e.t_min;
     for (std::size_t k = 0; k < c.probes.size(); ++k)
       if (c.probes[k].has_reference) {
         o << ",";
@@ -89,11 +92,13 @@ std::string convergence_csv(const std::vector<Row>& rows, const Case& c, std::os
   const RunResult& r0 = rows.front().r;
   for (std::size_t k = 0; k < r0.probe_names.size(); ++k) {
     Quantity q{r0.probe_names[k], {}, c.probes[k].has_reference, c.probes[k].reference};
-    for (const auto& row : rows) q.v.push_back(row.r.probes.empty() ? NAN : row.r.probes.back()[k + 1]);
+    for (const auto& row : rows)
+      q.v.push_back(row.r.probes.empty() ? NAN : row.r.probes.back()[k + 1]);
     qs.push_back(q);
   }
   for (std::size_t e = 0; e < r0.extremes.size(); ++e) {
-    Quantity mx{r0.probe_names[r0.extremes[e].probe] + "_max", {}}, mn{r0.probe_names[r0.extremes[e].probe] + "_min", {}};
+    Quantity mx{r0.probe_names[r0.extremes[e].probe] + "_max", {}},
+        mn{r0.probe_names[r0.extremes[e].probe] + "_min", {}};
     for (const auto& row : rows) {
       mx.v.push_back(row.r.extremes[e].max);
       mn.v.push_back(row.r.extremes[e].min);
@@ -119,7 +124,8 @@ std::string convergence_csv(const std::vector<Row>& rows, const Case& c, std::os
     Richardson rich;
     if (rows.size() >= 3) {
       const std::size_t n = rows.size();
-      const double hh[3] = {h[n - 3], h[n - 2], h[n - 1]}, ff[3] = {q.v[n - 3], q.v[n - 2], q.v[n - 1]};
+      const double hh[3] = {h[n - 3], h[n - 2], h[n - 1]},
+                   ff[3] = {q.v[n - 3], q.v[n - 2], q.v[n - 1]};
       rich = richardson(hh, ff);
     }
     bool fit = false;
@@ -130,17 +136,21 @@ std::string convergence_csv(const std::vector<Row>& rows, const Case& c, std::os
       err_order = fitted_order(h, err, fit);
     }
     o << field(q.name) << ",";
-    if (rich.ok) o << rich.order << "," << rich.extrapolate;
-    else o << ",";
+    if (rich.ok)
+      o << rich.order << "," << rich.extrapolate;
+    else
+      o << ",";
     o << ",";
     if (fit) o << err_order;
     o << "\n";
     if (say && (rich.ok || fit)) {
       *say << "geosph sweep: " << q.name << ":";
-      if (rich.ok) *say << " observed order " << std::setprecision(3) << rich.order << ", Richardson extrapolate "
-                        << std::setprecision(6) << rich.extrapolate;
-      if (fit) *say << (rich.ok ? ";" : "") << " error against the reference " << q.reference << " of order "
-                    << std::setprecision(3) << err_order;
+      if (rich.ok)
+        *say << " observed order " << std::setprecision(3) << rich.order
+             << ", Richardson extrapolate " << std::setprecision(6) << rich.extrapolate;
+      if (fit)
+        *say << (rich.ok ? ";" : "") << " error against the reference " << q.reference
+             << " of order " << std::setprecision(3) << err_order;
       *say << "\n";
     }
   }
@@ -158,7 +168,8 @@ void parse_set_list(const std::string& spec, SweepOptions& opt) {
   std::string rest = spec.substr(eq + 1), cur;
   for (std::size_t i = 0; i <= rest.size(); ++i) {
     if (i == rest.size() || rest[i] == ',') {
-      if (cur.empty()) throw InputError("--set-list " + opt.key + ": an empty value in '" + rest + "'");
+      if (cur.empty())
+        throw InputError("--set-list " + opt.key + ": an empty value in '" + rest + "'");
       opt.values.push_back(cur);
       cur.clear();
     } else {
@@ -219,13 +230,15 @@ SweepResult run_sweep(const SweepOptions& opt) {
     return res;
   }
   if (!fs::exists(script) || !fs::exists(python)) {
-    res.note = "sweep.png not written: " + (fs::exists(python) ? script.string() : python) +
-               " not found";
+    res.note =
+        "sweep.png not written: " + (fs::exists(python) ? script.string() : python) + " not found";
     return res;
   }
   const std::string cmd = "'" + python + "' '" + script.string() + "' '" + csv + "' '" + png + "'";
-  if (std::system(cmd.c_str()) == 0 && fs::exists(png)) res.plotted = true;
-  else res.note = "sweep.png not written: " + cmd + " failed (python3-matplotlib installed?)";
+  if (std::system(cmd.c_str()) == 0 && fs::exists(png))
+    res.plotted = true;
+  else
+    res.note = "sweep.png not written: " + cmd + " failed (python3-matplotlib installed?)";
   return res;
 }
 

@@ -8,10 +8,10 @@ namespace geosph {
 
 struct SweepOptions {
   std::string case_file;
-  std::vector<std::string> sets;  // --set overrides shared by every run
-  std::string key;                // the swept key, e.g. "dp"
+  std::vector<std::string> sets;    // --set overrides shared by every run
+  std::string key;                  // the swept key, e.g. "dp"
   std::vector<std::string> values;  // its values, e.g. {"width/20", "width/40"}
-  std::string out_dir;            // run_<i>/ per value, sweep.csv, sweep.png
+  std::string out_dir;              // run_<i>/ per value, sweep.csv, sweep.png
   bool quiet = false;
 };
 
@@ -19,10 +19,10 @@ struct SweepOptions {
 void parse_set_list(const std::string& spec, SweepOptions& opt);
 
 struct SweepResult {
-  int status = 0;       // 0 all runs finished; else the interrupted run's status
-  int runs = 0;         // rows in sweep.csv
-  bool plotted = false; // sweep.png written
-  std::string note;     // why there is no plot, if there is none
+  int status = 0;        // 0 all runs finished; else the interrupted run's status
+  int runs = 0;          // rows in sweep.csv
+  bool plotted = false;  // sweep.png written
+  std::string note;      // why there is no plot, if there is none
 };
 
 // Runs every value in turn (each in out_dir/run_<i>), rewriting sweep.csv (atomically) after each

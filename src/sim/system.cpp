@@ -36,8 +36,8 @@ std::string System<D>::describe(const std::string& out_dir) const {
   std::ostringstream o;
   o << case_.file << ": " << D << "D, ";
   if (has_sph_)
-    o << particles() << " particles (wall " << walls() << ", soil " << soil() << ", fluid " << fluid()
-      << "), h = " << smoothing_length() << " m, c0 = " << sound_speed() << " m/s, ";
+    o << particles() << " particles (wall " << walls() << ", soil " << soil() << ", fluid "
+      << fluid() << "), h = " << smoothing_length() << " m, c0 = " << sound_speed() << " m/s, ";
   if (has_grains_)
     o << G_.n << " grains, dt = " << grain_dt_ << " s (" << grain_dt_ / grain_t_crit_
       << " x the Rayleigh time), skin " << grain_skin_ << " m, ";
@@ -74,7 +74,8 @@ std::string System<D>::summary_json() const {
   if (has_sph_)
     j << "  \"particles_by_kind\": {\"wall\": " << walls() << ", \"soil\": " << soil()
       << ", \"fluid\": " << fluid() << "},\n"
-      << "  \"escaped\": {\"soil\": " << escaped_soil() << ", \"fluid\": " << escaped_fluid() << "},\n"
+      << "  \"escaped\": {\"soil\": " << escaped_soil() << ", \"fluid\": " << escaped_fluid()
+      << "},\n"
       << "  \"neighbour_row_builds\": " << neighbour_row_builds() << ",\n";
   if (has_grains_)
     j << "  \"grains\": " << G_.n << ",\n"
@@ -109,7 +110,8 @@ void System<D>::set_up_probes(const HostParticles& hp) {
     int selected = 0;
     if (pr.type == ProbeType::Displacement) probe_displacement(pr, &selected);
     if (pr.type == ProbeType::Displacement && selected == 0)
-      throw InputError(c.file + ": [probes." + pr.name + "] selects no soil particle (its min, max and material)");
+      throw InputError(c.file + ": [probes." + pr.name +
+                       "] selects no soil particle (its min, max and material)");
   }
 
   int npressure = 0, nstress = 0;

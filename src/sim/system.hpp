@@ -17,9 +17,9 @@
 #include "boundary/wall_motion.hpp"
 #include "case/case.hpp"
 #include "case/resolved_case.hpp"
-#include "coupling/coupling_params.hpp"
 #include "core/materials.hpp"
 #include "core/particles.hpp"
+#include "coupling/coupling_params.hpp"
 #include "dem/box_walls.hpp"
 #include "dem/dem_kernels.hpp"
 #include "dem/dem_params.hpp"
@@ -96,13 +96,17 @@ class System {
   // The removals since the last call, for the caller to report.
   std::vector<EscapedParticle> take_escaped();
   double smoothing_length() const { return prm_.kernel.h; }
-  double sound_speed() const { return c_max_; }  // largest of the fluids' c0 and the soils' P-wave speed
+  double sound_speed() const {
+    return c_max_;
+  }  // largest of the fluids' c0 and the soils' P-wave speed
   const StepScan& scan() const { return scan_; }
   long neighbour_row_builds() const { return row_builds_; }
   const Case& config() const { return case_; }
   // Speed of sound each fluid ended up with (given, or 10 x the expected maximum speed).
   const std::vector<double>& fluid_sound_speeds() const { return c0_; }
-  const std::vector<std::string>& warnings() const { return warnings_; }  // set-up warnings, for the user
+  const std::vector<std::string>& warnings() const {
+    return warnings_;
+  }  // set-up warnings, for the user
 
   // Direct access for tests and benchmarks.
   // One SPH force evaluation at the current state and time; update = false uses grid() as it is
@@ -161,7 +165,7 @@ class System {
   // gravity (and damping) of time t.
   void evaluate_forces(double t);
   void evaluate_soil_forces(double t);  // multi-rate sub-step: soil passes only, coupling held
-  void soil_substeps_of(double dt);      // multi-rate: the soil's k sub-steps of dt / k
+  void soil_substeps_of(double dt);     // multi-rate: the soil's k sub-steps of dt / k
   void set_time(double t);              // time-dependent parameters (gravity ramp, damping)
   double stable_dt(double c, double visc) const;  // CFL, force and viscous limits for wave speed c
   void fill_pores();  // fresh start: water in the soil takes rho~ = n rho_w(p) and m = rho~ dp^D
@@ -184,8 +188,9 @@ class System {
   double box_length(int axis) const;
   std::vector<double> wall_loads() const;  // elastic normal force on each wall (last control)
   double box_probe(const ProbeSpec& pr);
-  double probe_displacement(const ProbeSpec& pr, int* count) const;  // mean soil displacement in the probe's box
-  SnapshotField contact_network() const;  // the snapshot's force-chain table
+  double probe_displacement(const ProbeSpec& pr,
+                            int* count) const;  // mean soil displacement in the probe's box
+  SnapshotField contact_network() const;        // the snapshot's force-chain table
   void capture_grains(SnapshotData& s) const;
   void restore_grains(const SnapshotData& s);
   void capture_sph(SnapshotData& s) const;
@@ -199,33 +204,37 @@ class System {
 
   // SPH particles (walls, soil, water) and what their passes read
   Particles<D> P_;
-  CellGrid<D> grid_;     // every particle, SPH support; Verlet rows unless [sph] neighbour_skin = 0
-  double skin_ = 0;      // Verlet skin (m)
-  bool rows_stale_ = true;  // particles reordered or removed since the rows were built
-  FluidScratch fluid_scratch_;          // the water gather's records (sph/fluid_rates.hpp)
-  SoilScratch soil_scratch_;            // the soil gather's (soil/soil_rates.hpp)
-  ReorderScratch<D> reorder_scratch_;  // kept between reorders: they allocate nothing after the first
+  CellGrid<D> grid_;  // every particle, SPH support; Verlet rows unless [sph] neighbour_skin = 0
+  double skin_ = 0;   // Verlet skin (m)
+  bool rows_stale_ = true;      // particles reordered or removed since the rows were built
+  FluidScratch fluid_scratch_;  // the water gather's records (sph/fluid_rates.hpp)
+  SoilScratch soil_scratch_;    // the soil gather's (soil/soil_rates.hpp)
+  ReorderScratch<D>
+      reorder_scratch_;           // kept between reorders: they allocate nothing after the first
   bool hold_neighbours_ = false;  // evaluate_forces_for_test(false)
   long row_builds_ = 0;
   CellGrid<D> grid_c_;  // coupling passes (support 2 h_n); empty when not coupled
-  CellGrid<D> grid_s_;   // walls and soil only (SPH support): the water's interaction, multi-rate sub-steps
+  CellGrid<D>
+      grid_s_;  // walls and soil only (SPH support): the water's interaction, multi-rate sub-steps
   CellGrid<D> grid_cs_;  // walls and soil only (porosity support): the water's porosity
   CouplingParams<D> cp_;
   FluidTable fluids_;
   WallTable walls_;
-  IntView lean_walls_;   // per wall material: 1 where its rows leave walls out (no-slip)
+  IntView lean_walls_;  // per wall material: 1 where its rows leave walls out (no-slip)
   SoilTable soils_;
   MotionTable motions_;  // prescribed wall motions (boundary/wall_motion.hpp)
   SphParams<D> prm_;
   VectorView<D> probe_points_, stress_points_;
   IntView stress_components_;
   ScalarView probe_out_, stress_out_;
-  std::vector<double> probe_across_;  // per probe: the soil's width across a thickness front (1 in 2D)
+  std::vector<double>
+      probe_across_;  // per probe: the soil's width across a thickness front (1 in 2D)
   std::vector<double> c0_, c_soil_;
   double visc_max_ = 0;  // largest alpha c over the materials (viscous time step)
   double c_max_ = 0;
-  double c_fluid_ = 0, c_soil_max_ = 0;     // fastest wave of the water (pore water included), of the soil
-  double visc_fluid_ = 0, visc_soil_ = 0;   // largest alpha c of each phase
+  double c_fluid_ = 0,
+         c_soil_max_ = 0;  // fastest wave of the water (pore water included), of the soil
+  double visc_fluid_ = 0, visc_soil_ = 0;  // largest alpha c of each phase
   bool multi_rate_ = false;
   int last_substeps_ = 1;
   int moving_made_ = 0;  // soil and fluid particles the case made (the escaped fraction's base)

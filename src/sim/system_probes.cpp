@@ -11,12 +11,14 @@ template <int D>
 std::vector<double> System<D>::probe_values() {
   bool needs_grid = probe_points_.extent(0) > 0 || stress_points_.extent(0) > 0;
   for (const auto& pr : case_.probes)
-    needs_grid = needs_grid || pr.min_fill > 0 || pr.min_thickness > 0 || pr.type == ProbeType::Gauge;
+    needs_grid =
+        needs_grid || pr.min_fill > 0 || pr.min_thickness > 0 || pr.type == ProbeType::Gauge;
   // once for every probe: the last list was built at the predicted positions
   if (has_sph_ && needs_grid) build_cell_list(grid_, P_.x, P_.n);
   if (probe_points_.extent(0) > 0 || stress_points_.extent(0) > 0) {
     probe_pressure(P_, grid_, prm_.kernel, probe_points_, probe_out_);
-    if (P_.soil_fields) probe_stress(P_, grid_, prm_.kernel, stress_points_, stress_components_, stress_out_);
+    if (P_.soil_fields)
+      probe_stress(P_, grid_, prm_.kernel, stress_points_, stress_components_, stress_out_);
   }
   auto ph = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), probe_out_);
   auto sh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), stress_out_);
@@ -25,13 +27,19 @@ std::vector<double> System<D>::probe_values() {
   int kp = 0, ks = 0, k = 0;
   for (const auto& pr : case_.probes) {
     const double across = has_sph_ ? probe_across_[k++] : 1.0;
-    const int b = pr.soil ? P_.soil_begin() : P_.fluid_begin(), e = pr.soil ? P_.soil_end() : P_.fluid_end();
+    const int b = pr.soil ? P_.soil_begin() : P_.fluid_begin(),
+              e = pr.soil ? P_.soil_end() : P_.fluid_end();
     switch (pr.type) {
-      case ProbeType::Pressure: out.push_back(ph(kp++)); break;
-      case ProbeType::Stress: out.push_back(sh(ks++)); break;
+      case ProbeType::Pressure:
+        out.push_back(ph(kp++));
+        break;
+      case ProbeType::Stress:
+        out.push_back(sh(ks++));
+        break;
       case ProbeType::Front:
         if (pr.min_thickness > 0) {
-          out.push_back(deposit_front(P_, grid_, pr.axis, Real(pr.min_thickness), Real(pr.window), Real(across)));
+          out.push_back(deposit_front(P_, grid_, pr.axis, Real(pr.min_thickness), Real(pr.window),
+                                      Real(across)));
         } else if (pr.min_fill > 0) {
           out.push_back(max_coordinate_bulk(P_, grid_, prm_.kernel, pr.axis, Real(pr.min_fill)));
         } else {
@@ -47,8 +55,12 @@ std::vector<double> System<D>::probe_values() {
           out.push_back(kinetic_energy(P_, b, e));
         }
         break;
-      case ProbeType::Volume: out.push_back(particle_volume(P_, b, e)); break;
-      case ProbeType::Displacement: out.push_back(probe_displacement(pr, nullptr)); break;
+      case ProbeType::Volume:
+        out.push_back(particle_volume(P_, b, e));
+        break;
+      case ProbeType::Displacement:
+        out.push_back(probe_displacement(pr, nullptr));
+        break;
       case ProbeType::Surface:
         out.push_back(surface_elevation(P_, Real(pr.x), prm_.kernel.h, Real(0.5 * case_.dp)));
         break;
@@ -59,28 +71,40 @@ std::vector<double> System<D>::probe_values() {
         out.push_back(double(z) - pr.still_level);
         break;
       }
-      case ProbeType::RotationalEnergy: out.push_back(t.rotational); break;
-      case ProbeType::Contacts: out.push_back(t.contacts); break;
-      case ProbeType::WallContacts: out.push_back(t.wall_contacts); break;
+      case ProbeType::RotationalEnergy:
+        out.push_back(t.rotational);
+        break;
+      case ProbeType::Contacts:
+        out.push_back(t.contacts);
+        break;
+      case ProbeType::WallContacts:
+        out.push_back(t.wall_contacts);
+        break;
       case ProbeType::Coordination: {
         // contacts per grain, walls included; without rattlers: grains with fewer than 2
         // contacts and their contacts left out (mechanical coordination, Thornton 2000)
         const double ends = 2 * t.contacts + t.wall_contacts;
         out.push_back(pr.rattlers ? ends / std::max(1, G_.n)
-                                  : (ends - t.one_contact) / std::max(1.0, G_.n - t.no_contact - t.one_contact));
+                                  : (ends - t.one_contact) /
+                                        std::max(1.0, G_.n - t.no_contact - t.one_contact));
         break;
       }
       case ProbeType::UnbalancedForce:
-        out.push_back(t.contact_force > 0 ? (t.net_force / std::max(1, G_.n)) /
-                                                (t.contact_force / std::max(1.0, t.contacts + t.wall_contacts))
-                                          : 0.0);
+        out.push_back(t.contact_force > 0
+                          ? (t.net_force / std::max(1, G_.n)) /
+                                (t.contact_force / std::max(1.0, t.contacts + t.wall_contacts))
+                          : 0.0);
         break;
       case ProbeType::WallStress:
       case ProbeType::BoxLength:
       case ProbeType::LoveWeber:
       case ProbeType::Fabric:
-      case ProbeType::Porosity: out.push_back(box_probe(pr)); break;
-      default: out.push_back(0.0); break;
+      case ProbeType::Porosity:
+        out.push_back(box_probe(pr));
+        break;
+      default:
+        out.push_back(0.0);
+        break;
     }
   }
   return out;
@@ -122,7 +146,8 @@ double System<D>::box_probe(const ProbeSpec& pr) {
   double volume = D == 2 ? 1.0 : 1.0;  // 2D: per unit depth (disks are 1 m thick)
   for (int a = 0; a < D; ++a) volume *= L[a];
   switch (pr.type) {
-    case ProbeType::BoxLength: return L[pr.axis];
+    case ProbeType::BoxLength:
+      return L[pr.axis];
     case ProbeType::WallStress: {
       auto bh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), gp_.box);
       double area = 1;
@@ -130,21 +155,24 @@ double System<D>::box_probe(const ProbeSpec& pr) {
         if (a != pr.axis) area *= L[a];
       return wall_loads()[bh(0).wall[pr.axis][pr.side]] / area;  // compressive positive
     }
-    case ProbeType::LoveWeber: return grain_tensors(G_, gp_).love_weber[pr.component] / volume;
+    case ProbeType::LoveWeber:
+      return grain_tensors(G_, gp_).love_weber[pr.component] / volume;
     case ProbeType::Fabric: {
       const GrainTensors t = grain_tensors(G_, gp_);
       return t.contacts > 0 ? t.fabric[pr.component] / t.contacts : 0.0;
     }
-    case ProbeType::Porosity: return 1 - grain_tensors(G_, gp_).solid_volume / volume;
-    default: return 0;
+    case ProbeType::Porosity:
+      return 1 - grain_tensors(G_, gp_).solid_volume / volume;
+    default:
+      return 0;
   }
 }
 
-#define GEOSPH_PROBES(D)                                                  \
-  template std::vector<double> System<D>::probe_values();                \
+#define GEOSPH_PROBES(D)                                                       \
+  template std::vector<double> System<D>::probe_values();                      \
   template double System<D>::probe_displacement(const ProbeSpec&, int*) const; \
-  template double System<D>::box_length(int) const;                       \
-  template std::vector<double> System<D>::wall_loads() const;             \
+  template double System<D>::box_length(int) const;                            \
+  template std::vector<double> System<D>::wall_loads() const;                  \
   template double System<D>::box_probe(const ProbeSpec&);
 GEOSPH_PROBES(2)
 GEOSPH_PROBES(3)
