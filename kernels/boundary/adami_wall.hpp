@@ -15,8 +15,8 @@
 // normal contact that keeps stress-free grains out of the wall act on the soil side
 // (soil/soil_rates.cpp, soil/wall_contact.hpp).
 #pragma once
-#include "core/materials.hpp"
 #include "core/particles.hpp"
+#include "materials/material_tables.hpp"
 #include "neighbour/cell_grid.hpp"
 #include "sph/sph_params.hpp"
 

@@ -18,8 +18,8 @@
 #include <type_traits>
 
 #include "core/compat.hpp"
-#include "core/materials.hpp"
 #include "core/particles.hpp"
+#include "materials/material_tables.hpp"
 
 namespace geosph {
 

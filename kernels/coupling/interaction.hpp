@@ -24,9 +24,9 @@
 // `grid` (every particle), the water over `solid_grid` (the same cells, walls and soil only): its
 // sum visits the same carriers in the same order, and water far from the soil scans empty cells.
 #pragma once
-#include "core/materials.hpp"
 #include "core/particles.hpp"
 #include "coupling/coupling_params.hpp"
+#include "materials/material_tables.hpp"
 #include "neighbour/cell_grid.hpp"
 
 namespace geosph {

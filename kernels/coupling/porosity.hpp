@@ -22,9 +22,9 @@
 // reach but does not fill the open support (near a soil surface) scans `grid` again for the water's
 // own sum: water far from the soil then scans empty cells once, and the sums keep a fixed order.
 #pragma once
-#include "core/materials.hpp"
 #include "core/particles.hpp"
 #include "coupling/coupling_params.hpp"
+#include "materials/material_tables.hpp"
 #include "neighbour/cell_grid.hpp"
 
 namespace geosph {

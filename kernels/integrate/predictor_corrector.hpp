@@ -8,8 +8,8 @@
 // (Bui et al. 2008): sigma* = return(sigma + dt/2 dsigma), sigma' = return(sigma0 + dt dsigma);
 // the corrector adds the step's plastic strain (flow rule plus what the return removed).
 #pragma once
-#include "core/materials.hpp"
 #include "core/particles.hpp"
+#include "materials/material_tables.hpp"
 #include "neighbour/cell_grid.hpp"
 
 namespace geosph {

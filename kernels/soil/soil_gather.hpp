@@ -3,8 +3,8 @@
 #pragma once
 #include <type_traits>
 
-#include "core/materials.hpp"
 #include "core/particles.hpp"
+#include "materials/material_tables.hpp"
 #include "neighbour/cell_grid.hpp"
 #include "soil/artificial_stress.hpp"
 #include "soil/drucker_prager.hpp"

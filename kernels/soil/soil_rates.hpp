@@ -12,8 +12,8 @@
 // Soil sees walls and soil; water reaches it only through the coupling passes.
 #pragma once
 #include "core/gather_scratch.hpp"
-#include "core/materials.hpp"
 #include "core/particles.hpp"
+#include "materials/material_tables.hpp"
 #include "neighbour/cell_grid.hpp"
 #include "sph/sph_params.hpp"
 

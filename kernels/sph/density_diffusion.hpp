@@ -6,8 +6,8 @@
 // p_H,j - p_H,i = rho0 g . (x_j - x_i); the neglected term is O((rho0 g 2h / B)^2) ~ 1e-6.
 // With grad_i W_ij = r_ij F(r) (F = dW/dr / r): r_ji . grad_i W_ij = -r^2 F.
 #pragma once
-#include "core/materials.hpp"
 #include "core/vec.hpp"
+#include "materials/material_tables.hpp"
 #include "sph/sph_params.hpp"
 
 namespace geosph {

@@ -1,8 +1,8 @@
 // The water's pair law and its gather over neighbours (one functor for every fluid case; the
 // launchers are in fluid_rates.cpp, the 2D SIMD lanes across particles in fluid_lanes.hpp).
 #pragma once
-#include "core/materials.hpp"
 #include "core/particles.hpp"
+#include "materials/material_tables.hpp"
 #include "neighbour/cell_grid.hpp"
 #include "sph/artificial_viscosity.hpp"
 #include "sph/continuity.hpp"

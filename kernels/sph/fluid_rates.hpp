@@ -4,8 +4,8 @@
 // (fluid_lanes.hpp).
 #pragma once
 #include "core/gather_scratch.hpp"
-#include "core/materials.hpp"
 #include "core/particles.hpp"
+#include "materials/material_tables.hpp"
 #include "neighbour/cell_grid.hpp"
 #include "sph/sph_params.hpp"
 

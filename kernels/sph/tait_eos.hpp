@@ -2,7 +2,7 @@
 // and its inverse rho = rho0 (1 + p/B)^(1/gamma).
 #pragma once
 #include "core/compat.hpp"
-#include "core/materials.hpp"
+#include "materials/material_tables.hpp"
 
 namespace geosph {
 

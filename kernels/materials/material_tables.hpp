@@ -1,4 +1,5 @@
-// Device-side material tables: small POD structs indexed by a particle's `mat`.
+// Device-side material tables: small POD structs indexed by a particle's `mat`. Above core/ and
+// soil/ (it holds the soil's yield cone and moduli), so no folder includes one that includes it.
 // Host code parses and validates the case and derives these constants; kernels only read them.
 #pragma once
 #include <Kokkos_Core.hpp>
