@@ -103,9 +103,16 @@ void read_soil(Section& m, Case& c, SoilSpec& s) {
     m.fail("c",
            "phi = 0 needs a cohesion c > 0 (else the soil has no strength; a layer meant to have "
            "none, a water film, is model = \"film\")");
-  s.cone = m.text("cone", c.dimension == 2 ? "plane_strain" : "compression");
-  if (s.cone != "plane_strain" && s.cone != "compression" && s.cone != "extension" &&
-      s.cone != "inscribed")
+  const std::string cone = m.text("cone", c.dimension == 2 ? "plane_strain" : "compression");
+  if (cone == "plane_strain")
+    s.cone = ConeFit::PlaneStrain;
+  else if (cone == "compression")
+    s.cone = ConeFit::Compression;
+  else if (cone == "extension")
+    s.cone = ConeFit::Extension;
+  else if (cone == "inscribed")
+    s.cone = ConeFit::Inscribed;
+  else
     m.fail("cone", "must be \"plane_strain\", \"compression\", \"extension\" or \"inscribed\"");
   s.as_n = m.number("artificial_stress_n", 2.55);
   if (!(s.as_n > 0)) m.fail("artificial_stress_n", "must be > 0");
@@ -151,7 +158,7 @@ void read_film(Section& m, SoilSpec& s) {
   if (!(s.density > 0)) m.fail("density", "must be > 0 (kg/m^3)");
   read_elastic(m, s, true);
   s.phi = s.psi = s.c = 0;
-  s.cone = "plane_strain";
+  s.cone = ConeFit::PlaneStrain;
   s.alpha = m.number("alpha", 0.05);
   s.beta = 0;
   if (s.alpha < 0) m.fail("alpha", "must be >= 0");
@@ -655,12 +662,18 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
     const std::string k = s.text("kernel", "wendland");
     if (k != "wendland" && k != "cubic_spline")
       s.fail("kernel", "must be \"wendland\" or \"cubic_spline\", not '" + k + "'");
-    c.kernel = k;
+    c.kernel = k == "cubic_spline" ? KernelChoice::CubicSpline : KernelChoice::Wendland;
     c.h_over_dp = s.number("h_over_dp", 1.3);
     if (!(c.h_over_dp >= 0.8 && c.h_over_dp <= 3)) s.fail("h_over_dp", "must lie in [0.8, 3]");
     read_viscosity(s, c.alpha, c.beta);
-    c.diffusion = s.text("density_diffusion", "fourtakas");
-    if (c.diffusion != "none" && c.diffusion != "molteni" && c.diffusion != "fourtakas")
+    const std::string diffusion = s.text("density_diffusion", "fourtakas");
+    if (diffusion == "none")
+      c.diffusion = DiffusionChoice::None;
+    else if (diffusion == "molteni")
+      c.diffusion = DiffusionChoice::Molteni;
+    else if (diffusion == "fourtakas")
+      c.diffusion = DiffusionChoice::Fourtakas;
+    else
       s.fail("density_diffusion", "must be \"none\", \"molteni\" or \"fourtakas\"");
     c.delta = s.number("delta", 0.1);
     if (c.delta < 0) s.fail("delta", "must be >= 0");
@@ -747,6 +760,20 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   }
   root.finish();
   return c;
+}
+
+const char* cone_name(ConeFit f) {
+  switch (f) {
+    case ConeFit::PlaneStrain:
+      return "plane_strain";
+    case ConeFit::Compression:
+      return "compression";
+    case ConeFit::Extension:
+      return "extension";
+    case ConeFit::Inscribed:
+      return "inscribed";
+  }
+  return "?";
 }
 
 std::string resolved_case_text(const Case& c, const DerivedValues& derived) {

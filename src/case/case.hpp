@@ -22,13 +22,20 @@ struct FluidSpec {
   double viscosity = 1.0e-3;  // dynamic, Pa s: the drag laws and the particle Reynolds number
 };
 
+// The choices a case names by string, decoded once here: the kernels see enums only.
+enum class KernelChoice { Wendland, CubicSpline };
+enum class DiffusionChoice { None, Molteni, Fourtakas };
+// The Drucker-Prager cone's fit to Mohr-Coulomb.
+enum class ConeFit { PlaneStrain, Compression, Extension, Inscribed };
+const char* cone_name(ConeFit f);  // as the case spells it
+
 // Elasto-plastic Drucker-Prager soil (Bui et al. 2008). Angles in degrees, stresses in Pa.
 struct SoilSpec {
   std::string name;
-  double density = 0;              // kg/m^3
-  double E = 0, nu = 0;            // Young's modulus (Pa), Poisson's ratio
-  double phi = 0, psi = 0, c = 0;  // friction and dilatancy angles (degrees), cohesion (Pa)
-  std::string cone;                // plane_strain (2D) | compression | extension | inscribed (3D)
+  double density = 0;                    // kg/m^3
+  double E = 0, nu = 0;                  // Young's modulus (Pa), Poisson's ratio
+  double phi = 0, psi = 0, c = 0;        // friction and dilatancy angles (degrees), cohesion (Pa)
+  ConeFit cone = ConeFit::PlaneStrain;   // default plane_strain (2D), compression (3D)
   double as_epsilon = 0.5, as_n = 2.55;  // artificial stress (Gray et al. 2001; Bui et al. 2008)
   double alpha = 0.1, beta = 0.0;        // Monaghan viscosity between soil particles
   double K0 = 0;  // at-rest coefficient for the geostatic stress; 0 = nu / (1 - nu)
@@ -163,10 +170,10 @@ struct Case {
   int dimension = 2;
   double dp = 0;
   // [sph]
-  std::string kernel = "wendland";
+  KernelChoice kernel = KernelChoice::Wendland;
   double h_over_dp = 1.3;
   double alpha = 0.1, beta = 0.0;
-  std::string diffusion = "fourtakas";
+  DiffusionChoice diffusion = DiffusionChoice::Fourtakas;
   double delta = 0.1;
   double cfl = 0.25;
   int reorder_every = 20;

@@ -125,7 +125,7 @@ void System<D>::warn_geostatic_yield(const SoilSpec& s, const DruckerPrager& con
   w.precision(3);
   w << "[materials." << s.name << "]: the geostatic K0 = " << K0
     << (s.K0 > 0 ? "" : " (nu / (1 - nu))")
-    << " lies outside its Drucker-Prager cone (phi = " << s.phi << " deg, " << s.cone
+    << " lies outside its Drucker-Prager cone (phi = " << s.phi << " deg, " << cone_name(s.cone)
     << "): the soil starts at yield where its cohesion does not hold it; K0 >= " << hi
     << " starts inside (Jaky's 1 - sin(phi) = " << 1 - std::sin(s.phi * math::pi / 180) << ")";
   warnings_.push_back(w.str());

@@ -56,10 +56,10 @@ void System<D>::build_sph_tables(const HostParticles& hp) {
   for (std::size_t k = 0; k < c.soils.size(); ++k) {
     const SoilSpec& s = c.soils[k];
     const double deg = math::pi / 180;
-    const DruckerPragerFit fit = s.cone == "plane_strain"  ? DruckerPragerFit::PlaneStrain
-                                 : s.cone == "compression" ? DruckerPragerFit::Compression
-                                 : s.cone == "extension"   ? DruckerPragerFit::Extension
-                                                           : DruckerPragerFit::Inscribed;
+    const DruckerPragerFit fit = s.cone == ConeFit::PlaneStrain   ? DruckerPragerFit::PlaneStrain
+                                 : s.cone == ConeFit::Compression ? DruckerPragerFit::Compression
+                                 : s.cone == ConeFit::Extension   ? DruckerPragerFit::Extension
+                                                                  : DruckerPragerFit::Inscribed;
     const ElasticModuli el = ElasticModuli::from_young(s.E, s.nu);
     if (c.initial_stress == InitialStress::Geostatic && !s.film)
       warn_geostatic_yield(s, DruckerPrager::make(0.0, s.phi * deg, s.psi * deg, fit));
@@ -129,21 +129,22 @@ void System<D>::build_sph_tables(const HostParticles& hp) {
   multi_rate_ = c.coupling.multi_rate;
 
   prm_.kernel = SmoothingKernel<D>::make(
-      c.kernel == "cubic_spline" ? KernelType::CubicSpline : KernelType::WendlandC2, Real(h));
+      c.kernel == KernelChoice::CubicSpline ? KernelType::CubicSpline : KernelType::WendlandC2,
+      Real(h));
   for (int a = 0; a < D; ++a) prm_.gravity[a] = Real(c.gravity[a]);
   prm_.alpha = Real(c.alpha);
   prm_.beta = Real(c.beta);
   prm_.eta2 = Real(0.01 * h * h);
-  prm_.diffusion = c.diffusion == "none"      ? DensityDiffusion::None
-                   : c.diffusion == "molteni" ? DensityDiffusion::Molteni
-                                              : DensityDiffusion::Fourtakas;
+  prm_.diffusion = c.diffusion == DiffusionChoice::None      ? DensityDiffusion::None
+                   : c.diffusion == DiffusionChoice::Molteni ? DensityDiffusion::Molteni
+                                                             : DensityDiffusion::Fourtakas;
   prm_.delta = Real(c.delta);
   prm_.dp = Real(dp);
   prm_.W_dp = prm_.kernel.W(Real(dp));
   prm_.gradient_correction = c.gradient_correction;
   if (c.coupling.active) {
     cp_.porosity_kernel = SmoothingKernel<D>::make(
-        c.kernel == "cubic_spline" ? KernelType::CubicSpline : KernelType::WendlandC2,
+        c.kernel == KernelChoice::CubicSpline ? KernelType::CubicSpline : KernelType::WendlandC2,
         Real(c.coupling.h_ratio * h));
     cp_.kernel = prm_.kernel;
     cp_.gravity = prm_.gravity;

@@ -27,7 +27,7 @@ TEST(Case, OverridesApplyAndRescaleGeometry) {
   const Case c = load_case(dam_break, {"geometry.a=0.1", "dp=0.005", "time.end=0.2", "sph.kernel=cubic_spline"});
   EXPECT_DOUBLE_EQ(c.dp, 0.005);
   EXPECT_DOUBLE_EQ(c.t_end, 0.2);
-  EXPECT_EQ(c.kernel, "cubic_spline");
+  EXPECT_EQ(c.kernel, KernelChoice::CubicSpline);
   bool found = false;
   for (const auto& r : c.regions)
     if (r.name == "column") {
