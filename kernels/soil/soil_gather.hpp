@@ -136,8 +136,11 @@ struct SoilRates {
     WallSums& w = u.w;
     w.acc += f;
     w.grad += V_j * gradW;
+    // the nearest wall; a near-tie (a lattice's equal distances, which the builds' roundings order
+    // either way) goes to the lower index, so every build and backend picks the same wall
     const Real W = prm.kernel.template W_as<K>(r);
-    if (W > w.W) {
+    const Real tie = Real(1024) * real_epsilon * w.W;
+    if (W > w.W + tie || (W >= w.W - tie && j < w.near)) {
       w.W = W;
       w.mat = P.mat(j);
       w.near = j;
