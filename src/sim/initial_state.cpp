@@ -14,8 +14,6 @@
 
 namespace geosph {
 
-double wall_mass_density(const Case& c);  // sph_tables.cpp
-
 template <int D>
 void System<D>::fill_particles(const HostParticles& hp) {
   const Case& c = case_;

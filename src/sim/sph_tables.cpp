@@ -10,7 +10,6 @@
 
 namespace geosph {
 
-// Walls of a soil-only case have no fluid density: they store a volume dp^D all the same.
 double wall_mass_density(const Case& c) { return c.soils.empty() ? 1000.0 : c.soils[0].density; }
 
 template <int D>

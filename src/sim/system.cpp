@@ -5,7 +5,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "geosph_version.hpp"
 #include "util/error.hpp"
 
 namespace geosph {

@@ -45,6 +45,10 @@ struct EscapedParticle {
   double rho = 0;
 };
 
+// The density a wall's mass is set with where no fluid gives it one (a soil-only case's walls
+// store a volume dp^D all the same): the first soil's, else 1000 (sph_tables.cpp).
+double wall_mass_density(const Case& c);
+
 // Particles of each kind this process owns, and ghosts it holds copies of (0 until MPI).
 struct KindCounts {
   int wall = 0, soil = 0, fluid = 0, grain = 0;
