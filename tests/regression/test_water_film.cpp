@@ -12,9 +12,11 @@
 //   phi* = atan(3 alpha_phi) = 25.7 deg (phi = 30), the bed only shears elastically and holds:
 //   the block moves less than 1 % of the free slide (0.5 mm) and less than 0.1 mm over 0.1-0.2 s;
 //   tilted 30 deg, past phi*, the same bed fails and the block moves more than 5 mm by 0.2 s.
-// Measured: a = g sin(theta) -5.6 % (+0.1 % with the film's alpha = 0), bed 0.007 mm; level 0; dry
-// 0.09 mm at 15 deg, 20.1 mm at 30 deg
-// (docs/validation/water_film.md). Four runs of ~1,100 particles, 0.2 s: about 12 s.
+// The block case runs at the models' h = 1.5 dp (at the other cases' 1.3 dp the film's viscosity,
+// alpha h c / 8, is smaller: -5.6 %).
+// Measured: a = g sin(theta) -9.6 % (+1.0 % with the film's alpha = 0), bed 0.068 mm; level 0; dry
+// 0.08 mm at 15 deg, 19.8 mm at 30 deg
+// (docs/validation/water_film.md). Four runs of ~1,100 particles, 0.2 s: about 10 s.
 // And the state the four models settle from (cases/water_film/saturated_layer_2d.toml): a level
 // layer of their saturated sand, water table at the surface, periodic along x, settled for 1.5 s
 // and released to 2 s. Row means away from the surface and the floor (4 h), depth z from the
