@@ -52,11 +52,8 @@ geosph_gtest(regression_submerged_slope regression/test_submerged_slope.cpp)
 geosph_gtest(regression_dem_servo regression/test_dem_servo.cpp)
 geosph_gtest(regression_neighbour_rows regression/test_neighbour_rows.cpp)
 geosph_gtest(regression_water_film regression/test_water_film.cpp)
-# A known failure, kept running (tests/regression/test_falling_head.cpp): ctest passes it while
-# its expectations fail with the marker; when the physics is fixed it reports, and this goes.
 geosph_gtest(regression_falling_head regression/test_falling_head.cpp)
-set_tests_properties(regression_falling_head PROPERTIES LABELS regression
-                     PASS_REGULAR_EXPRESSION "KNOWN FAILURE: falling head")
+set_tests_properties(regression_falling_head PROPERTIES LABELS regression)
 set_tests_properties(regression_still_water regression_dam_break regression_restart
                      regression_soil_wave regression_soil_at_rest regression_soil_collapse
                      regression_moving_walls regression_seepage

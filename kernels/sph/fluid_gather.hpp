@@ -2,6 +2,7 @@
 // launchers are in fluid_rates.cpp, the 2D SIMD lanes across particles in fluid_lanes.hpp).
 #pragma once
 #include "core/field_set.hpp"
+#include "core/moment_matrix.hpp"
 #include "materials/material_tables.hpp"
 #include "neighbour/cell_grid.hpp"
 #include "sph/artificial_viscosity.hpp"
@@ -22,8 +23,17 @@ namespace geosph {
 // OneFluid = true where the case has one fluid material and no sieve wall (most cases): the
 // neighbour's material, and the two table reads it keys, are then not read (3 of the 16 values
 // the 3D SIMD rows gather a lane). K: the smoothing kernel's type.
-template <int D, bool Porous, bool OneFluid, KernelType K>
+// Corrected (porous, 2D; [coupling] continuity = "corrected"): the continuity equation's
+// divergence with the moment-matrix correction, d rho~_i / dt = -rho~_i tr(G M^-1), G = sum_j V_j
+// (v_j - v_i) (x) grad W, M = sum_j V_j (x_j - x_i) (x) grad W, walls taking their extrapolated
+// velocity vg (a linear field continued across the wall). Exact for a linear velocity field
+// wherever M is invertible, also where water crosses a porosity step and each particle's volume
+// m / rho~ changes by 1 / n: there the mass form sum_j m_j v_ij . grad W misses the divergence by
+// a fraction, which the pressure, stiff as c0^2, turns into a head loss at the step
+// (docs/validation/saturated_soil.md, the falling head). Its sums (14 in 2D) exceed a 3D gather's.
+template <int D, bool Porous, bool OneFluid, KernelType K, bool Corrected = false>
 struct FluidRates {
+  static_assert(!Corrected || (Porous && D == 2), "the corrected continuity is porous, 2D");
   using Fields = ParticleFields<D, fluid_rates_access.fields()>;
   Fields P;
   CellGrid<D> grid;
@@ -56,7 +66,9 @@ struct FluidRates {
   };
 
   // Summed terms: the density rate, the acceleration and (porous) its pressure part.
-  static constexpr int N = Porous ? 1 + 2 * D : 1 + D;
+  // Corrected: then G (D x D), M (D x D) and the mass form's continuity term alone
+  static constexpr int kG = 1 + 2 * D;
+  static constexpr int N = Corrected ? kG + 2 * D * D + 1 : Porous ? 1 + 2 * D : 1 + D;
 
   // Everything neighbour j adds to particle i, written to c (nothing from soil or a sieve wall).
   // Masked (a SIMD row): zero unless keep, every load unconditional and every choice a select,
@@ -88,7 +100,8 @@ struct FluidRates {
     const Real m_j = src.m(P, j), rho_j = src.rho(P, j), inv_rho_j = Real(1) / rho_j;
     // continuity uses the wall's own velocity, viscosity the Adami-extrapolated one
     const Vec<D> v_j = src.v(P, j);
-    Real d = continuity_term(m_j, s.v - v_j, gradW);
+    const Real cont = continuity_term(m_j, s.v - v_j, gradW);
+    Real d = cont;
     const Real c_j = OneFluid ? s.f.c0 : fluids(fluid ? mat_j : s.mat).c0;
     Real n_j = 1;
     if constexpr (Porous) {
@@ -115,12 +128,39 @@ struct FluidRates {
     const Vec<D> av =
         viscous_acceleration<D, true>(prm, m_j, Real(0.5) * (s.f.c0 + c_j),
                                       Real(0.5) * (s.rho + rho_j), s.v - vg_j, r_ij, r, gradW);
-    c[0] = d;
+    c[0] = Corrected ? (wall ? Real(0) : t_on) : d;  // Corrected: the diffusion alone
     GEOSPH_UNROLL
     for (int a = 0; a < D; ++a) {
       c[1 + a] = ap[a] + av[a];
       if constexpr (Porous) c[1 + D + a] = ap[a];
     }
+    if constexpr (Corrected) {
+      const Real V_j = m_j * inv_rho_j;
+      const Vec<D> v_ji = vg_j - s.v;  // walls: their extrapolated velocity
+      GEOSPH_UNROLL
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) {
+          c[kG + a * D + b] = V_j * v_ji[a] * gradW[b];
+          c[kG + D * D + a * D + b] = -V_j * r_ij[a] * gradW[b];
+        }
+      c[N - 1] = cont;
+    }
+  }
+
+  // The density rate with the corrected divergence in place of the mass form's (the density
+  // diffusion kept); a singular M (too few neighbours) keeps the mass form.
+  KOKKOS_INLINE_FUNCTION static Real corrected_rate(Real rho_i, const Real* sum) {
+    Real G[D][D], M[D][D], Minv[D][D];
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) {
+        G[a][b] = sum[kG + a * D + b];
+        M[a][b] = sum[kG + D * D + a * D + b];
+      }
+    if (!invert_moment_matrix<D>(M, Minv)) return sum[0] + sum[N - 1];
+    Real div = 0;
+    for (int a = 0; a < D; ++a)
+      for (int c = 0; c < D; ++c) div += G[a][c] * Minv[c][a];
+    return sum[0] - rho_i * div;
   }
 
   KOKKOS_INLINE_FUNCTION void operator()(int i) const {
@@ -146,7 +186,7 @@ struct FluidRates {
     // emulate): its rows take the scalar loop
     grid.template sum_over_neighbours<N, false, !Porous && CellGrid<D>::simd_rows>(
         s.x, i, masked, branchy, sum, dWdr_over_r);
-    P.drho(i) = sum[0];
+    P.drho(i) = Corrected ? corrected_rate(s.rho, sum) : sum[0];
     Vec<D> acc;
     for (int a = 0; a < D; ++a) acc[a] = sum[1 + a];
     store<D>(P.a, i, acc);

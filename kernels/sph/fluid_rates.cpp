@@ -13,7 +13,7 @@ template <int D>
 bool fluid_lanes(const Particles<D>& P, const CellGrid<D>& grid, const FluidTable& fluids,
                  const SphParams<D>& prm, const FluidScratch& scratch) {
   return GEOSPH_FLUID_LANES && scratch.lanes && fluids.extent(0) == 1 && !prm.sieve_walls &&
-         grid.rows >= P.n;
+         !prm.corrected_continuity && grid.rows >= P.n;
 }
 
 #if GEOSPH_FLUID_LANES
@@ -56,6 +56,13 @@ void compute_fluid_rates(const Particles<D>& P, const CellGrid<D>& grid, const F
   const ParticleFields<D, fluid_rates_access.fields()> F(P);
   with_kernel_type(prm.kernel.type, [&](auto kernel) {
     constexpr KernelType K = decltype(kernel)::value;
+    if constexpr (D == 2) {
+      if (P.coupling_fields && prm.corrected_continuity) {
+        Kokkos::parallel_for("geosph::sph::fluid_rates_porous_corrected", range,
+                             FluidRates<D, true, false, K, true>{F, grid, fluids, walls, prm});
+        return;
+      }
+    }
     if (P.coupling_fields)
       Kokkos::parallel_for("geosph::sph::fluid_rates_porous", range,
                            FluidRates<D, true, false, K>{F, grid, fluids, walls, prm});

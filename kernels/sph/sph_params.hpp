@@ -19,6 +19,9 @@ struct SphParams {
   DensityDiffusion diffusion = DensityDiffusion::None;
   bool sieve_walls = false;  // some wall material is a sieve (the water's passes skip those walls)
   Real delta = 0;            // delta-SPH coefficient
+  // porous water (2D): the continuity equation's divergence with the moment-matrix correction
+  // ([coupling] continuity = "corrected"; sph/fluid_gather.hpp says why)
+  bool corrected_continuity = false;
   // soil
   Real dp = 1;  // initial particle spacing (the soil walls' contact distance)
   bool friction_walls =

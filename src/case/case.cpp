@@ -596,6 +596,13 @@ void read_coupling(Section& root, Case& c) {
   if (!(c.coupling.min_porosity > 0 && c.coupling.min_porosity < 1))
     k.fail("min_porosity", "must lie in (0, 1)");
   c.coupling.multi_rate = k.boolean("multi_rate", false);
+  const std::string cont = k.text("continuity", "mass");
+  if (cont == "corrected")
+    c.coupling.corrected_continuity = true;
+  else if (cont != "mass")
+    k.fail("continuity", "must be \"mass\" or \"corrected\", not '" + cont + "'");
+  if (c.coupling.corrected_continuity && c.dimension != 2)
+    k.fail("continuity", "\"corrected\" is 2D only (its sums exceed a 3D gather's 16)");
   c.coupling.water = water->material;
   for (const auto& r : c.regions)
     if (!r.is_soil && !r.is_wall && r.material != water->material)

@@ -163,6 +163,7 @@ struct CouplingSpec {
   double min_porosity = 0.2;  // the smoothed porosity is clamped to [min_porosity, 1]
   int water = 0;              // index of the fluid that fills the pores
   bool multi_rate = false;    // sub-step the soil inside the water's step, the coupling force held
+  bool corrected_continuity = false;  // continuity = "corrected" (2D): the pore water's divergence
 };
 
 struct Case {

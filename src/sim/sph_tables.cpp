@@ -134,6 +134,7 @@ void System<D>::build_sph_tables(const HostParticles& hp) {
   prm_.alpha = Real(c.alpha);
   prm_.beta = Real(c.beta);
   prm_.eta2 = Real(0.01 * h * h);
+  prm_.corrected_continuity = c.coupling.active && c.coupling.corrected_continuity;
   prm_.diffusion = c.diffusion == DiffusionChoice::None      ? DensityDiffusion::None
                    : c.diffusion == DiffusionChoice::Molteni ? DensityDiffusion::Molteni
                                                              : DensityDiffusion::Fourtakas;

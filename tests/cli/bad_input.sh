@@ -50,6 +50,10 @@ expect_failure coupling_unknown_model "coupling.model.*must be \"mixture\", \"se
   check "cases/submerged_column_2d.toml" --set coupling.model=biot
 expect_failure coupling_unknown_gradient "coupling.pressure_gradient.*must be \"water_operator\" or \"corrected\"" \
   check "cases/submerged_column_2d.toml" --set coupling.pressure_gradient=moment
+expect_failure coupling_unknown_continuity "coupling.continuity.*must be \"mass\" or \"corrected\"" \
+  check "cases/submerged_column_2d.toml" --set coupling.continuity=volume
+expect_failure coupling_corrected_continuity_3d "coupling.continuity.*\"corrected\" is 2D only" \
+  check "cases/submerged_column_3d.toml" --set coupling.continuity=corrected
 expect_failure coupling_without_soil "\\[coupling\\].*needs both soil and water regions" \
   check "cases/dam_break_2d.toml" --set coupling.model=mixture
 expect_failure soil_density_and_grains "materials.sand.density.*give density .dry soil. or grain_density with porosity" \

@@ -52,5 +52,8 @@ same_on_1_and_2_threads servo -- run cases/dem/servo_compression_2d.toml --set t
 # landslide case 1 at 8 mm: the soil block sliding into the flume, multi-rate soil sub-steps
 same_on_1_and_2_threads landslide -- run cases/landslide_wave_case1_2d.toml --set dp=0.008 --set time.end=0.06 \
   --set time.output_every=0.03 --quiet
+# the pore water's corrected continuity: the falling head's water crossing the plug's faces
+same_on_1_and_2_threads corrected-continuity -- run cases/falling_head_2d.toml --set dp=0.005 --set time.end=0.1 \
+  --set time.output_every=0.05 --quiet
 echo "$n files bit-identical between 1 and 2 threads"
 echo "$n passed, 0 failed"

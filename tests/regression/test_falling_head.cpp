@@ -4,11 +4,11 @@
 //   h_1 - h_2 = (h_1 - h_2)_0 exp(-t / tau),   tau = a L / (2 K b)   (Darcy, quasi-steady),
 // fitted over 0.2-0.8 s within 5 %, while the mean level (the free water's volume) stays within
 // 0.5 mm of 0.1 m.
-// KNOWN FAILURE (docs/validation/saturated_soil.md): the plug loses pore water as water crosses
-// its faces (at dp = 2.5 mm 14 % of its mass by 0.8 s), the mean level rises 2-4 mm and tau
-// reads +26 % (K -20 %) at dp = 5 mm and 2.5 mm alike: not a resolution effect.
-// ctest passes this test only while it fails with the marker below; once the physics is fixed the
-// marker no longer prints, ctest reports it, and the marker goes (tests/CMakeLists.txt).
+// The pore water takes the corrected continuity ([coupling] continuity = "corrected"): with the
+// mass form the head is lost where the water crosses the plug's faces and tau reads +26 % at 5 mm
+// and 2.5 mm alike (docs/validation/saturated_soil.md).
+// Measured (dp = 2.5 mm, 16 rows in the plug): tau +0.90 % (K -0.89 %), mean level within 0.31 mm;
+// at 5 mm -7.5 % and at 2 mm -0.0 %. About 45 s on 2 threads.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,8 +21,6 @@
 
 namespace geosph {
 namespace {
-
-constexpr const char* kMarker = "KNOWN FAILURE: falling head (docs/validation/saturated_soil.md)";
 
 TEST(Seepage, FallingHead) {
   const std::string file = std::string(GEOSPH_SOURCE_DIR) + "/cases/falling_head_2d.toml";
@@ -51,8 +49,8 @@ TEST(Seepage, FallingHead) {
   std::printf("falling head: tau = %.4g s (a L / (2 K b) = %.4g s, %+.2f %%; K from it %+.2f %%), "
               "mean level within %.2f mm of %.3f m\n",
               tau_m, tau, 100 * (tau_m / tau - 1), 100 * (tau / tau_m - 1), 1e3 * worst_mean, mean0);
-  EXPECT_NEAR(tau_m / tau, 1, 0.05) << kMarker;
-  EXPECT_LT(worst_mean, 5e-4) << kMarker;
+  EXPECT_NEAR(tau_m / tau, 1, 0.05);
+  EXPECT_LT(worst_mean, 5e-4);
 }
 
 }  // namespace

@@ -9,10 +9,12 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 #include "case/case.hpp"
 #include "coupling/drag_laws.hpp"
 #include "sim/system.hpp"
+#include "sph/fluid_rates.hpp"
 
 namespace geosph {
 namespace {
@@ -123,6 +125,67 @@ TEST(CouplingWalls, SubStepWallsCarrySoilStressOnlyBesideSoil) {
   std::printf("%d walls: %d beside soil, %d away from it (%d sub-steps)\n", P.n_wall, near, far, sim.last_substeps());
   EXPECT_GT(near, 5);
   EXPECT_GT(far, 10 * near);
+}
+
+}  // namespace
+}  // namespace geosph
+
+namespace geosph {
+namespace {
+
+// The pore water's continuity (sph/fluid_gather.hpp) on the falling-head permeameter's start
+// (dp = 5 mm: reservoirs of clear water, mass rho_w dp^2, beside a plug of pore water, n rho_w
+// dp^2), every water and wall particle given the linear velocity v = L x (walls also as their
+// extrapolated vg), density diffusion off. The exact rate is d rho~ / dt = -rho~ tr L at every
+// particle. The corrected form is exact for a linear field wherever the moment matrix is
+// invertible: at the free surfaces, beside the walls and across the plug's faces alike (gate 1e-9
+// of rho~ |tr L|). The mass form is exact only where the neighbours' mass per volume is uniform:
+// across the faces (masses 2.5x apart) it is off by O(1).
+TEST(PoreWaterContinuity, CorrectedFormIsExactForALinearFieldAcrossAPorosityStep) {
+  System<2> sim(load_case(std::string(GEOSPH_SOURCE_DIR) + "/cases/falling_head_2d.toml",
+                          {"dp=0.005", "sph.density_diffusion=none"}));
+  sim.initialise();  // the neighbours, the porosity, the walls' state
+  auto& P = sim.particle_views();
+  ASSERT_TRUE(P.coupling_fields);
+  const double L[2][2] = {{0.3, -0.7}, {1.1, 0.5}}, trace = L[0][0] + L[1][1];
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.x);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.v);
+  auto vg = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.vg);
+  for (int i = 0; i < P.n; ++i)
+    for (int a = 0; a < 2; ++a) {
+      v(i, a) = Real(L[a][0] * x(i, 0) + L[a][1] * x(i, 1));
+      vg(i, a) = v(i, a);
+    }
+  Kokkos::deep_copy(P.v, v);
+  Kokkos::deep_copy(P.vg, vg);
+  auto worst = [&](bool corrected, double& at_faces) {
+    SphParams<2> prm = sim.sph_params();
+    prm.corrected_continuity = corrected;
+    FluidScratch scratch;
+    scratch.lanes = false;
+    compute_fluid_rates(P, sim.grid(), sim.fluid_table(), sim.wall_table(), prm, scratch);
+    auto drho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.drho);
+    auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), P.rho);
+    double e = 0;
+    at_faces = 0;
+    for (int i = P.fluid_begin(); i < P.fluid_end(); ++i) {
+      const double exact = -double(rho(i)) * trace;
+      const double err = std::fabs(double(drho(i)) - exact) / std::fabs(exact);
+      e = std::max(e, err);
+      const double xi = x(i, 0);
+      if (x(i, 1) < 0.04 && (std::fabs(xi - 0.05) < 0.01 || std::fabs(xi - 0.15) < 0.01))
+        at_faces = std::max(at_faces, err);
+    }
+    return e;
+  };
+  double faces_corrected = 0, faces_mass = 0;
+  const double corrected = worst(true, faces_corrected), mass = worst(false, faces_mass);
+  std::printf("linear field: worst relative error of d rho~ / dt, corrected %.2e (at the faces %.2e), "
+              "mass form %.2e (at the faces %.2e)\n",
+              corrected, faces_corrected, mass, faces_mass);
+  const double gate = std::is_same<Real, double>::value ? 1e-9 : 1e-4;
+  EXPECT_LT(corrected, gate);
+  EXPECT_GT(faces_mass, 0.05) << "the mass form should miss across the faces (else this case tests nothing)";
 }
 
 }  // namespace
