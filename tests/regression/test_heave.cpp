@@ -164,13 +164,13 @@ TEST(Heave, DarcyBeforeHeaveAndLiftAtTheCriticalGradient) {
   ASSERT_GT(hi, 0);
   const double K_head = hq / hi;
   // the same with the piston's speed as q (every probe row of the window): storage included
-  double pq = 0, pi = 0;
+  double pq = 0, pqi = 0;
   for (const auto& row : r.probes) {
     const double q = q_at(row[0]);
-    if (q >= 0.3 * q_c && q <= 0.6 * q_c) pq += q * q, pi += q * i_global(row);
+    if (q >= 0.3 * q_c && q <= 0.6 * q_c) pq += q * q, pqi += q * i_global(row);
   }
-  ASSERT_GT(pi, 0);
-  const double K_piston = pq / pi;
+  ASSERT_GT(pqi, 0);
+  const double K_piston = pq / pqi;
   double i_lift = 0, best = 1e9;
   for (const auto& row : r.probes)
     if (std::fabs(row[0] - t_lift) < best) best = std::fabs(row[0] - t_lift), i_lift = i_global(row);
