@@ -86,6 +86,15 @@ TEST(Restart, MultiRateContinuationIsBitIdentical) {
                                "multi_rate", 2);
 }
 
+TEST(Restart, CorrectedContinuityContinuationIsBitIdentical) {
+  // The same column with the pore water's corrected continuity (its moment matrix and the walls'
+  // extrapolated velocity rebuilt from the snapshot's state).
+  expect_restart_bit_identical("submerged_column_2d.toml",
+                               {"dp=soil_height/20", "materials.sand.c=0", "coupling.continuity=\"corrected\"",
+                                "time.end=0.06", "time.output_every=0.02"},
+                               "corrected_continuity", 2);
+}
+
 // Grains: a settling column (contact history, neighbour table rebuilt across the restart).
 TEST(Restart, GrainsSettleBitIdentical) {
   expect_restart_bit_identical("dem/dem_settle_3d.toml",
