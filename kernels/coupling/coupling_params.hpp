@@ -25,7 +25,21 @@ struct CouplingParams {
   Real mu = Real(1e-3);     // pore water's dynamic viscosity
   Real rho_w = Real(1000);  // pore water's reference density
   Real dt = 0;              // the step being taken (point-implicit drag); 0 at start
+  // The box of every soil particle's position at this evaluation (find_soil_box; empty: lo > hi):
+  // water beyond it by a support along an axis has no soil in reach, and skips its scans.
+  Vec<D> soil_lo, soil_hi;
 };
+
+// Whether x lies farther than `reach` beyond the soil's box along a non-periodic axis: no soil
+// particle is then within reach of it (the margin covers the rounding of the bounds).
+template <int D>
+KOKKOS_INLINE_FUNCTION bool beyond_soil(const CouplingParams<D>& cp, const int (&periodic)[D],
+                                        const Vec<D>& x, Real reach) {
+  const Real R = reach * Real(1.001);
+  for (int a = 0; a < D; ++a)
+    if (!periodic[a] && (x[a] < cp.soil_lo[a] - R || x[a] > cp.soil_hi[a] + R)) return true;
+  return false;
+}
 
 static_assert(std::is_trivially_copyable<CouplingParams<2>>::value, "device struct must be POD");
 

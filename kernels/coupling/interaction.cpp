@@ -118,13 +118,14 @@ struct WaterInteraction {
   KOKKOS_INLINE_FUNCTION void operator()(int i) const {
     const Vec<D> x_i = load<D>(P.x, i);
     Vec<D> f = Vec<D>::zero();  // sum_a F_a W_ia / S_a (times V_i: the force)
-    grid.template for_each_neighbour<true, true>(
-        x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
-          if (P.kind(j) != int(Kind::Soil)) return;
-          const Real S = P.water_weight(j);
-          if (!(S > Real(0))) return;
-          f -= (cp.kernel.W(r) / S) * load<D>(P.coupling_force, j);
-        });
+    if (!beyond_soil(cp, grid.periodic, x_i, cp.kernel.support()))
+      grid.template for_each_neighbour<true, true>(
+          x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
+            if (P.kind(j) != int(Kind::Soil)) return;
+            const Real S = P.water_weight(j);
+            if (!(S > Real(0))) return;
+            f -= (cp.kernel.W(r) / S) * load<D>(P.coupling_force, j);
+          });
     const Real V_i = P.m(i) / P.rho(i);
     store<D>(P.coupling_force, i, V_i * f);
     store<D>(P.a, i, load<D>(P.a, i) + (V_i / P.m(i)) * f);

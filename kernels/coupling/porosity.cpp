@@ -29,24 +29,28 @@ struct Porosity {
     } else {
       water = W0 * P.m(i) / P.rho(i);
     }
-    grid.template for_each_neighbour<true, true>(
-        x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
-          const int kind_j = P.kind(j);
-          const Real W = cp.porosity_kernel.W(r);
-          if (kind_j == int(Kind::Wall)) {
-            const WallMaterial wm = walls(P.mat(j));
-            if (!wm.sieve)
-              walls_in += W * P.m(j) / wm.rho_ref;  // a sieve is pore space for the water
-            return;
-          }
-          if (kind_j == int(Kind::Soil)) {
-            const Real rg = soils(P.mat(j)).grain_density;  // 0: a film, no grains
-            if (rg > Real(0)) solid += W * P.m(j) / rg;
-            soil_fill += W * P.m(j) / P.rho(j);
-          } else if (soil_i) {
-            water += W * P.m(j) / P.rho(j);
-          }
-        });
+    // water with no soil in reach reads n = 1 whatever its walls: it skips the scans
+    const bool near_soil =
+        soil_i || !beyond_soil(cp, grid.periodic, x_i, cp.porosity_kernel.support());
+    if (near_soil)
+      grid.template for_each_neighbour<true, true>(
+          x_i, i, [&](int j, const Vec<D>&, Real r) GEOSPH_INLINE_LAMBDA {
+            const int kind_j = P.kind(j);
+            const Real W = cp.porosity_kernel.W(r);
+            if (kind_j == int(Kind::Wall)) {
+              const WallMaterial wm = walls(P.mat(j));
+              if (!wm.sieve)
+                walls_in += W * P.m(j) / wm.rho_ref;  // a sieve is pore space for the water
+              return;
+            }
+            if (kind_j == int(Kind::Soil)) {
+              const Real rg = soils(P.mat(j)).grain_density;  // 0: a film, no grains
+              if (rg > Real(0)) solid += W * P.m(j) / rg;
+              soil_fill += W * P.m(j) / P.rho(j);
+            } else if (soil_i) {
+              water += W * P.m(j) / P.rho(j);
+            }
+          });
     // the part of the support that is neither wall nor air: soil or water fill it
     const Real open = math::max(Real(1) - walls_in, Real(0.25));
     if (!soil_i && solid > Real(0) && soil_fill < open)  // near a soil surface: is it under water?
@@ -97,6 +101,31 @@ void fill_pores_with_water(const Particles<D>& P, Real volume) {
       });
 }
 
+template <int D>
+void find_soil_box(const Particles<D>& P, CouplingParams<D>& cp) {
+  for (int a = 0; a < D; ++a) {
+    cp.soil_lo[a] = Kokkos::reduction_identity<Real>::min();  // no soil: an empty box
+    cp.soil_hi[a] = Kokkos::reduction_identity<Real>::max();
+  }
+  if (P.soil_end() <= P.soil_begin()) return;
+  auto x = P.x;
+  for (int a = 0; a < D; ++a) {  // min and max are exact: any order gives the same box
+    Kokkos::MinMaxScalar<Real> box;
+    Kokkos::parallel_reduce(
+        "geosph::coupling::soil_box", Kokkos::RangePolicy<>(P.soil_begin(), P.soil_end()),
+        KOKKOS_LAMBDA(int i, Kokkos::MinMaxScalar<Real>& b) {
+          const Real v = x(i, a);
+          if (v < b.min_val) b.min_val = v;
+          if (v > b.max_val) b.max_val = v;
+        },
+        Kokkos::MinMax<Real>(box));
+    cp.soil_lo[a] = box.min_val;
+    cp.soil_hi[a] = box.max_val;
+  }
+}
+
+template void find_soil_box<2>(const Particles<2>&, CouplingParams<2>&);
+template void find_soil_box<3>(const Particles<3>&, CouplingParams<3>&);
 template void fill_pores_with_water<2>(const Particles<2>&, Real);
 template void fill_pores_with_water<3>(const Particles<3>&, Real);
 template void compute_porosity<2>(const Particles<2>&, const CellGrid<2>&, const CellGrid<2>&,

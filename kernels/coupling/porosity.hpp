@@ -42,6 +42,11 @@ void compute_porosity(const Particles<D>& P, const CellGrid<D>& grid, const Cell
                       const SoilTable& soils, const FluidTable& fluids, const WallTable& walls,
                       const CouplingParams<D>& cp, bool wet_only = false);
 
+// The box of the soil's positions into cp.soil_lo / soil_hi (an empty box without soil), which
+// lets water with no soil in reach skip the porosity and interaction scans (same sums).
+template <int D>
+void find_soil_box(const Particles<D>& P, CouplingParams<D>& cp);
+
 // Fresh start: water placed in the soil fills its pores, rho~ = n rho_w(p) and m = rho~ volume, so
 // the volume a particle stands for, m / rho~, is the lattice's dp^D at every depth (a mass from the
 // reference density leaves it, and the water's pressure gradient, short by p / K: the soil then

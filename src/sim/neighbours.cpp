@@ -2,6 +2,7 @@
 // the coupling passes' grids), the rows' skin test, and the grains' cell grid and contact table.
 #include <sstream>
 
+#include "coupling/porosity.hpp"
 #include "sim/system.hpp"
 #include "util/error.hpp"
 
@@ -76,6 +77,7 @@ void System<D>::build_coupling_grids() {
   build_cell_list(grid_c_, P_.x, P_.n);
   build_cell_list(grid_cs_, P_.x, P_.soil_end());
   build_cell_list(grid_s_, P_.x, P_.soil_end());
+  find_soil_box(P_, cp_);
 }
 
 template <int D>
