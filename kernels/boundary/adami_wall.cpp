@@ -152,8 +152,11 @@ void extrapolate_wall_state(const Particles<D>& P, const CellGrid<D>& grid,
                             const FluidTable& fluids, const WallTable& walls,
                             const SoilTable& soils, const SphParams<D>& prm, bool soil_only) {
   if (P.n_wall <= 0) return;
+  // Dynamic schedule: walls in reach of fluid or soil (the costly ones) sit in a few runs of the
+  // cell order, so a static split leaves a thread waiting; each wall writes only itself.
   Kokkos::parallel_for(
-      "geosph::boundary::adami_wall", Kokkos::RangePolicy<>(0, P.n_wall),
+      "geosph::boundary::adami_wall",
+      Kokkos::RangePolicy<Kokkos::Schedule<Kokkos::Dynamic>>(0, P.n_wall),
       AdamiWall<D>{typename AdamiWall<D>::Fields(P), grid, fluids, walls, soils, prm, soil_only});
 }
 
