@@ -627,6 +627,13 @@ inline constexpr Access neighbours_access{pf::x | pf::x_list | pf::mat | pf::kin
 template <int D>
 void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n);
 
+// The same list holding only the particles inside [lo, hi] along the non-periodic axes; the others
+// are in no cell (cell_of -1). Every query whose support lies inside the box finds the same
+// neighbours in the same order as in the full list (the sort within a cell is by index).
+template <int D>
+void build_cell_list_within(CellGrid<D>& grid, const VectorView<D>& x, int n, const Vec<D>& lo,
+                            const Vec<D>& hi);
+
 // Builds the Verlet rows of particles [0, n) from positions x_build (a cell list of them first;
 // rows in cell-scan order, the particle itself left out, coincident particles kept), and points
 // the rows' distance tests at x_now. One scan of the candidates into rows of a fixed stride; a row
@@ -644,7 +651,8 @@ Real max_displacement2(const CellGrid<D>& grid, const VectorView<D>& x, const Ve
                        int n);
 
 // Stable counting sort: order[k] lists indices [0, n) by ascending key, ascending index within a
-// key. offsets (nbins + 1) receives the bin starts. Deterministic for any thread count.
+// key; a negative key leaves its index out. offsets (nbins + 1) receives the bin starts.
+// Deterministic for any thread count.
 // counts is scratch of at least nbins entries.
 void counting_sort(const IntView& keys, int n, int nbins, const IntView& offsets,
                    const IntView& order, const IntView& counts);

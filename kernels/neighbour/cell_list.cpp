@@ -12,7 +12,9 @@ void counting_sort(const IntView& keys, int n, int nbins, const IntView& offsets
   Kokkos::deep_copy(Kokkos::subview(counts, Kokkos::make_pair(0, nbins)), 0);
   Kokkos::parallel_for(
       "geosph::neighbour::count", Kokkos::RangePolicy<>(0, n),
-      KOKKOS_LAMBDA(int i) { Kokkos::atomic_add(&counts(keys(i)), 1); });
+      KOKKOS_LAMBDA(int i) {
+        if (keys(i) >= 0) Kokkos::atomic_add(&counts(keys(i)), 1);
+      });
   // The scan runs over blocks of bins: a grid much larger than its particles (a flume's soil
   // grid: 65 k cells for 3.4 k particles) spent most of its build in the scan's per-bin calls.
   Kokkos::parallel_scan(
@@ -34,6 +36,7 @@ void counting_sort(const IntView& keys, int n, int nbins, const IntView& offsets
   Kokkos::parallel_for(
       "geosph::neighbour::place", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int i) {
         const int b = keys(i);
+        if (b < 0) return;
         const int slot = Kokkos::atomic_fetch_add(&counts(b), 1);
         order(offsets(b) + slot) = i;
       });
@@ -80,8 +83,11 @@ CellGrid<D> make_cell_grid(const double* lo, const double* hi, const bool* perio
   return g;
 }
 
+namespace cell_list_detail {
+
 template <int D>
-void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n) {
+void build_cells(CellGrid<D>& grid, const VectorView<D>& x, int n, bool bounded, const Vec<D>& lo,
+                 const Vec<D>& hi) {
   if (int(grid.cell_of.extent(0)) < n) {
     grid.cell_of = IntView("geosph::cell_of", n);
     grid.sorted = IntView("geosph::sorted", n);
@@ -95,15 +101,38 @@ void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n) {
   auto cell_of = grid.cell_of;
   Kokkos::parallel_for(
       "geosph::neighbour::cell_of", Kokkos::RangePolicy<>(0, n),
-      KOKKOS_LAMBDA(int i) { cell_of(i) = g.linear_cell(load<D>(x, i)); });
+      KOKKOS_LAMBDA(int i) {
+        const Vec<D> xi = load<D>(x, i);
+        bool inside = true;
+        if (bounded)
+          for (int a = 0; a < D; ++a)
+            inside = inside && (g.periodic[a] || (xi[a] >= lo[a] && xi[a] <= hi[a]));
+        cell_of(i) = inside ? g.linear_cell(xi) : -1;
+      });
   counting_sort(cell_of, n, grid.ncells, grid.cell_start, grid.sorted, grid.counts);
   auto sorted = grid.sorted;
   auto xs = grid.xs;
+  auto start = grid.cell_start;
+  const int nc = grid.ncells;
   Kokkos::parallel_for(
       "geosph::neighbour::sorted_positions", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int s) {
+        if (bounded && s >= start(nc)) return;  // the listed particles end there
         const int j = sorted(s);
         for (int a = 0; a < D; ++a) xs(s, a) = x(j, a);
       });
+}
+
+}  // namespace cell_list_detail
+
+template <int D>
+void build_cell_list(CellGrid<D>& grid, const VectorView<D>& x, int n) {
+  cell_list_detail::build_cells(grid, x, n, false, Vec<D>::zero(), Vec<D>::zero());
+}
+
+template <int D>
+void build_cell_list_within(CellGrid<D>& grid, const VectorView<D>& x, int n, const Vec<D>& lo,
+                            const Vec<D>& hi) {
+  cell_list_detail::build_cells(grid, x, n, true, lo, hi);
 }
 
 template <int D>
@@ -174,5 +203,9 @@ template Real max_displacement2<3>(const CellGrid<3>&, const VectorView<3>&, con
                                    int);
 template void build_cell_list<2>(CellGrid<2>&, const VectorView<2>&, int);
 template void build_cell_list<3>(CellGrid<3>&, const VectorView<3>&, int);
+template void build_cell_list_within<2>(CellGrid<2>&, const VectorView<2>&, int, const Vec<2>&,
+                                        const Vec<2>&);
+template void build_cell_list_within<3>(CellGrid<3>&, const VectorView<3>&, int, const Vec<3>&,
+                                        const Vec<3>&);
 
 }  // namespace geosph

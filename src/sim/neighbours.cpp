@@ -74,10 +74,18 @@ bool System<D>::rows_outrun() const {
 
 template <int D>
 void System<D>::build_coupling_grids() {
-  build_cell_list(grid_c_, P_.x, P_.n);
+  // grid_c_ answers only queries within a porosity support of the soil (the soil's porosity, the
+  // water at its surface): it lists the particles within two supports of the soil's box
+  find_soil_box(P_, cp_);
+  const Real reach = Real(2.002) * cp_.porosity_kernel.support();
+  Vec<D> lo, hi;
+  for (int a = 0; a < D; ++a) {
+    lo[a] = cp_.soil_lo[a] - reach;
+    hi[a] = cp_.soil_hi[a] + reach;
+  }
+  build_cell_list_within(grid_c_, P_.x, P_.n, lo, hi);
   build_cell_list(grid_cs_, P_.x, P_.soil_end());
   build_cell_list(grid_s_, P_.x, P_.soil_end());
-  find_soil_box(P_, cp_);
 }
 
 template <int D>

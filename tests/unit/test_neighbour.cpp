@@ -47,8 +47,11 @@ template <int D>
 // [0, n / 3) out of their rows, the odd ones (material 1) and the rest keep all.
 // simd_scan: the queries take the SIMD cell scan (skin 0 only); support 0.2 gives ~300
 // neighbours a particle in 2D, past that scan's buffer (its scalar fallback then runs).
+// within: the list holds only the particles inside the box [-0.2, 0.3] along the non-periodic axes
+// (build_cell_list_within): every query finds exactly its neighbours inside that box.
 void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned seed, double skin = 0,
-                               bool lean = false, bool simd_scan = false, double support = 0.1) {
+                               bool lean = false, bool simd_scan = false, double support = 0.1,
+                               bool within = false) {
   const int n = D == 2 ? 1500 : 2500;
   double lo[D], hi[D];
   bool per[D];
@@ -101,9 +104,23 @@ void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned 
   if (skin > 0) {
     build_verlet_rows(g, x_build, x, n, floor);
     ASSERT_EQ(g.rows, n);
+  } else if (within) {
+    Vec<D> box_lo, box_hi;
+    for (int a = 0; a < D; ++a) {
+      box_lo[a] = Real(-0.2);
+      box_hi[a] = Real(0.3);
+    }
+    build_cell_list_within(g, x, n, box_lo, box_hi);
   } else {
     build_cell_list(g, x, n);
   }
+  auto listed = [&](int j) {
+    if (!within) return true;
+    for (int a = 0; a < D; ++a)
+      if (!per[a] && (double(xh(j, a)) < double(Real(-0.2)) || double(xh(j, a)) > double(Real(0.3))))
+        return false;
+    return true;
+  };
 
   const int cap = 512;
   Kokkos::View<int**> list("list", n, cap);
@@ -122,6 +139,7 @@ void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned 
     for (int j = 0; j < n; ++j) {
       if (j == i) continue;
       if (lean && i < n / 3 && i % 2 == 0 && j < n / 3) continue;
+      if (!listed(j)) continue;
       double r2 = 0;
       for (int a = 0; a < D; ++a) {
         double d = double(xh(i, a)) - double(xh(j, a));
@@ -159,7 +177,7 @@ void check_against_brute_force(bool periodic_axis0, bool periodic_all, unsigned 
             << "particle " << i << ", neighbour " << got[k] << (c ? ": |r_ij|" : ": r") << " is not the distance";
     pairs += long(expect.size());
   }
-  EXPECT_GT(pairs, 10L * n) << "test too sparse to mean anything";
+  EXPECT_GT(pairs, (within ? 3L : 10L) * n) << "test too sparse to mean anything";
 }
 
 TEST(Neighbour, MatchesBruteForce2D) { check_against_brute_force<2>(false, false, 1); }
@@ -179,6 +197,18 @@ TEST(Neighbour, SimdScanMatchesBruteForce2D) { check_against_brute_force<2>(fals
 TEST(Neighbour, SimdScanMatchesBruteForce2DPeriodicX) { check_against_brute_force<2>(true, false, 12, 0, false, true); }
 TEST(Neighbour, SimdScanMatchesBruteForce3DPeriodicAll) { check_against_brute_force<3>(false, true, 13, 0, false, true); }
 TEST(Neighbour, SimdScanPastItsBuffer2D) { check_against_brute_force<2>(false, true, 14, 0, false, true, 0.2); }
+
+// A list of the particles inside a box only (the coupling grid near the soil): the same
+// neighbours, in the same order, less those outside it.
+TEST(Neighbour, WithinABoxMatchesBruteForce2D) {
+  check_against_brute_force<2>(false, false, 15, 0, false, false, 0.1, true);
+}
+TEST(Neighbour, WithinABoxSimdScanMatchesBruteForce2DPeriodicX) {
+  check_against_brute_force<2>(true, false, 16, 0, false, true, 0.1, true);
+}
+TEST(Neighbour, WithinABoxMatchesBruteForce3D) {
+  check_against_brute_force<3>(false, false, 17, 0, false, true, 0.1, true);
+}
 
 TEST(Neighbour, DisplacementIsMinimumImage) {
   const double lo[2] = {0, 0}, hi[2] = {1, 1};
