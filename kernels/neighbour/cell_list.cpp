@@ -11,8 +11,7 @@ void counting_sort(const IntView& keys, int n, int nbins, const IntView& offsets
   constexpr int block = 32;  // bins per call of the scan and the in-bin sort
   Kokkos::deep_copy(Kokkos::subview(counts, Kokkos::make_pair(0, nbins)), 0);
   Kokkos::parallel_for(
-      "geosph::neighbour::count", Kokkos::RangePolicy<>(0, n),
-      KOKKOS_LAMBDA(int i) {
+      "geosph::neighbour::count", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int i) {
         if (keys(i) >= 0) Kokkos::atomic_add(&counts(keys(i)), 1);
       });
   // The scan runs over blocks of bins: a grid much larger than its particles (a flume's soil
@@ -100,8 +99,7 @@ void build_cells(CellGrid<D>& grid, const VectorView<D>& x, int n, bool bounded,
   const CellGrid<D> g = grid;
   auto cell_of = grid.cell_of;
   Kokkos::parallel_for(
-      "geosph::neighbour::cell_of", Kokkos::RangePolicy<>(0, n),
-      KOKKOS_LAMBDA(int i) {
+      "geosph::neighbour::cell_of", Kokkos::RangePolicy<>(0, n), KOKKOS_LAMBDA(int i) {
         const Vec<D> xi = load<D>(x, i);
         bool inside = true;
         if (bounded)
