@@ -3,6 +3,7 @@
 against the laboratory record.
 
 usage: tools/landslide_gauges.py RUN_DIR [RUN_DIR ...] [--record CSV] [--end T] [--png FILE]
+                                 [--base RUN_DIR]
 
 Reads each run's probes.csv (columns wg1..wg4: eta in m above the still water; the gauge's own
 level at t = 0 is subtracted, since at a dp that does not divide H the water starts below H) and
@@ -19,7 +20,9 @@ to 2.0 s) is compared when a run is case 1 (H = 0.148 m, L = 0.11 m) or when --r
 each figure of the run is printed with its error against the record's.
 With runs at three or more spacings of one case it prints the observed order of convergence of
 every figure (from each three consecutive spacings; "-" where the differences change sign or
-vanish). --png overlays every run on the record, one panel per gauge.
+vanish; runs of one spacing are not a sweep). --png overlays every run on the record, one panel per
+gauge. --base RUN_DIR (one of the runs) prints every other run's crests and troughs against it, in
+per cent of the base's: the change a setting makes to the same model (issue 41 item 4: within 1 %).
 """
 import csv
 import math
@@ -118,6 +121,8 @@ def rms_error(t, eta, rt, reta, end):
 
 def observed_order(h, f):
     """order p of f(h) = f0 + C h^p through three (h, f), h decreasing; None where undefined."""
+    if not h[0] > h[1] > h[2]:
+        return None
     d1, d2 = f[0] - f[1], f[1] - f[2]
     if not (math.isfinite(d1) and math.isfinite(d2)) or d1 == 0 or d2 == 0 or (d1 > 0) != (d2 > 0):
         return None
@@ -145,8 +150,8 @@ def fmt(v, unit):
 
 
 def main(argv):
-    png, record_path, end = None, None, 2.0
-    for flag in ("--png", "--record", "--end"):
+    png, record_path, end, base = None, None, 2.0, None
+    for flag in ("--png", "--record", "--end", "--base"):
         if flag in argv:
             k = argv.index(flag)
             if k + 1 >= len(argv):
@@ -158,6 +163,10 @@ def main(argv):
                 png = val
             elif flag == "--record":
                 record_path = val
+            elif flag == "--base":
+                base = val
+                if val not in argv:
+                    argv.append(val)
             else:
                 end = float(val)
     if not argv:
@@ -236,6 +245,11 @@ def main(argv):
         by_case.setdefault(r["key"], []).append(r)
     for key, rs in by_case.items():
         rs = sorted(rs, key=lambda r: -r["dp"])
+        distinct = []
+        for r in rs:  # one run per spacing (the first given) makes the sweep
+            if not distinct or r["dp"] < distinct[-1]["dp"]:
+                distinct.append(r)
+        rs = distinct
         if len(rs) < 3:
             continue
         print(f"observed orders (H, L = {key[0]}, {key[1]} m), spacings "
@@ -252,6 +266,20 @@ def main(argv):
                     p = observed_order(h, [r["res"][g].get(q, float("nan")) for r in trio])
                     cells.append(f"{q} {'-' if p is None else f'{p:.2f}'}")
                 print(f"    {g}: " + ", ".join(cells))
+    if base is not None:
+        b = next(r for r in runs if r["run"] == base)
+        print(f"against {Path(base).name} (run / base - 1, per cent: a deeper trough is +)")
+        for r in runs:
+            if r is b:
+                continue
+            cells = []
+            for g in GAUGES:
+                if g in r["res"] and g in b["res"]:
+                    for q in ("crest", "trough"):
+                        x, y = r["res"][g].get(q, float("nan")), b["res"][g].get(q, float("nan"))
+                        d = 100 * (x / y - 1) if math.isfinite(x) and math.isfinite(y) and y else float("nan")
+                        cells.append(f"{g} {q} {d:+.1f}")
+            print(f"  {Path(r['run']).name}: " + ", ".join(cells))
     if png:
         import matplotlib
         matplotlib.use("Agg")
