@@ -107,6 +107,12 @@ set_tests_properties(cli_install PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" LA
 add_test(NAME cli_paraview_readers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paraview_readers.sh $<TARGET_FILE:geosph>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output/cli_paraview_readers)
+# The landslide gauge report (tools/landslide_gauges.py) on runs made from case 1's record: errors
+# 0 for the record itself, -10 % for 0.9 x it, +0.03 s for it 0.03 s late, order 2 for a dp^2 sweep.
+add_test(NAME cli_landslide_gauges
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/landslide_gauges.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/output/cli_landslide_gauges)
+set_tests_properties(cli_landslide_gauges PROPERTIES LABELS "cli;quick")
 # The set-up on a machine missing a package (fake dpkg-query and apt-get on PATH).
 add_test(NAME cli_bootstrap_missing_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bootstrap_missing_package.sh ${PROJECT_SOURCE_DIR}
